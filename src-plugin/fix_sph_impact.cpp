@@ -54,7 +54,7 @@ enum { FORWARD_STATE, FORWARD_VELOCITY };
 static constexpr int nforward = sizeof(forward_columns) / sizeof(int);
 
 FixSPHImpact::FixSPHImpact(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), xsph_epsilon(0.0), h0(0.0), hmin(0.2), hmax(2.0),
+    Fix(lmp, narg, arg), state(nullptr), xsph_epsilon(0.0), h0(0.0), hmin(0.2), hmax(1.25),
     cfl(0.3), dtmax(0.0), dtv(0.0), dtf(0.0), forward_mode(0), nmax_output(0),
     peratom_output(nullptr), pair(nullptr), damage(nullptr)
 {

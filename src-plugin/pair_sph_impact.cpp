@@ -295,6 +295,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
     for (int k = 0; k < 6; k++) Ai[k] = si[Column::S + k] * inv_rho2_i;
     for (int k = 0; k < 3; k++) Ai[k] -= si[Column::PRESSURE] * inv_rho2_i;
     const double dpi = cbrt(mi / rhoi);
+    const bool zero_r_i = isZeroTensor(&si[Column::RSTRESS]);
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -318,9 +319,11 @@ void PairSPHImpact::compute(int eflag, int vflag)
       double Aj[6], D[6] = {-Pi, -Pi, -Pi, 0.0, 0.0, 0.0};
       for (int k = 0; k < 6; k++) Aj[k] = sj[Column::S + k] * inv_rho2_j;
       for (int k = 0; k < 3; k++) Aj[k] -= sj[Column::PRESSURE] * inv_rho2_j;
-      if (artificial_stress) {
+      // R is exactly zero for a particle without tension (most of them), and then so is its term:
+      // skipping it saves the cube root and two kernel evaluations per pair
+      if (artificial_stress && !(zero_r_i && isZeroTensor(&sj[Column::RSTRESS]))) {
         const double dpij = 0.5 * (dpi + cbrt(mj / rhoj));
-        const double fij = pow(kernel.W(r, hij) / kernel.W(dpij, hij), stress_exponent);
+        const double fij = artificialStressFactor(kernel.W(r, hij), kernel.W(dpij, hij), stress_exponent);
         for (int k = 0; k < 6; k++) D[k] += (si[Column::RSTRESS + k] + sj[Column::RSTRESS + k]) * fij;
       }
       double Aig[3], Ajg[3], Dg[3], Tg[3];

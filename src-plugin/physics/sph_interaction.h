@@ -58,6 +58,13 @@ inline double signalVelocity(double c_i, double c_j, double vx, double r)
 inline Eigen::Matrix3d artificialStress(const Eigen::Matrix3d &sigma, double rho, double epsilon)
 {
   if (epsilon <= 0.0) return Eigen::Matrix3d::Zero();
+  // no tension, no R: most particles are unstressed or compressed on all axes, and -sigma positive
+  // definite (Sylvester's criterion: all leading principal minors > 0) proves every principal stress
+  // negative without the eigen decomposition
+  const Eigen::Matrix3d c = -sigma;
+  if (sigma.isZero(0.0) || (c(0, 0) > 0.0 && c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0) > 0.0 &&
+                            c.determinant() > 0.0))
+    return Eigen::Matrix3d::Zero();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(sigma);
   Eigen::Vector3d r = Eigen::Vector3d::Zero();
   bool any = false;
@@ -70,6 +77,22 @@ inline Eigen::Matrix3d artificialStress(const Eigen::Matrix3d &sigma, double rho
   if (!any) return Eigen::Matrix3d::Zero();
   const Eigen::Matrix3d &Q = principal.eigenvectors();
   return Q * r.asDiagonal() * Q.transpose();
+}
+
+// f_ij^n = (W(r_ij, h_ij) / W(dp, h_ij))^n for the integer exponent n >= 1 of the artificial
+// stress, by repeated multiplication (std::pow with a double exponent costs ~10x more per pair).
+inline double artificialStressFactor(double w_r, double w_dp, int n)
+{
+  const double f = w_r / w_dp;
+  double fn = f;
+  for (int k = 1; k < n; ++k) fn *= f;
+  return fn;
+}
+
+// A symmetric tensor in Voigt order whose six components are all exactly zero.
+inline bool isZeroTensor(const double *v)
+{
+  return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0;
 }
 
 // Symmetric 3x3 tensors travel as 6 numbers: xx yy zz xy xz yz.

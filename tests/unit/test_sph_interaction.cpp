@@ -1,0 +1,102 @@
+// Tests of sph_interaction.h: artificial viscosity, signal velocity and the artificial stress of
+// Gray, Monaghan & Swift (2001), against values worked out by hand from the formulas in the papers.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "physics/sph_interaction.h"
+
+using namespace SPHImpact;
+
+TEST(ArtificialViscosity, ZeroWhenReceding)
+{
+  ArtificialViscosity q;
+  EXPECT_EQ(q.Pi(+1.0, 1.0, 1.0, 5000.0, 2700.0), 0.0);
+  EXPECT_EQ(q.Pi(0.0, 1.0, 1.0, 5000.0, 2700.0), 0.0);
+}
+
+TEST(ArtificialViscosity, MonaghanGingoldValue)
+{
+  // h = 1, r^2 = 1, v.x = -100: mu = h v.x / (r^2 + 0.01 h^2) = -100 / 1.01,
+  // Pi = (-alpha c mu + beta mu^2) / rho > 0
+  ArtificialViscosity q;
+  q.alpha = 1.0;
+  q.beta = 2.0;
+  const double mu = -100.0 / 1.01;
+  const double expected = (-1.0 * 5000.0 * mu + 2.0 * mu * mu) / 2700.0;
+  EXPECT_NEAR(q.Pi(-100.0, 1.0, 1.0, 5000.0, 2700.0), expected, 1e-12 * expected);
+  EXPECT_GT(expected, 0.0);
+}
+
+TEST(SignalVelocity, ApproachAddsThreeTimesTheClosingSpeed)
+{
+  EXPECT_DOUBLE_EQ(signalVelocity(5000.0, 6000.0, -2.0 * 1000.0, 2.0), 11000.0 + 3000.0);
+  EXPECT_DOUBLE_EQ(signalVelocity(5000.0, 6000.0, +2000.0, 2.0), 11000.0);
+}
+
+TEST(ArtificialStressFactor, EqualsPowerForIntegerExponents)
+{
+  for (int n = 1; n <= 6; ++n) {
+    const double expected = std::pow(0.37 / 0.81, n);
+    EXPECT_NEAR(artificialStressFactor(0.37, 0.81, n), expected, 1e-15 * expected) << "n = " << n;
+  }
+}
+
+TEST(ArtificialStress, ZeroInCompressionExactly)
+{
+  // hydrostatic compression plus a small shear that leaves every principal stress negative
+  Eigen::Matrix3d sigma = -1.0e9 * Eigen::Matrix3d::Identity();
+  sigma(0, 1) = sigma(1, 0) = 2.0e8;
+  double v[6];
+  toVoigt(artificialStress(sigma, 2700.0, 0.3), v);
+  EXPECT_TRUE(isZeroTensor(v));
+}
+
+TEST(ArtificialStress, UniaxialTensionGivesMinusEpsilonSigmaOverRhoSquared)
+{
+  // principal stresses (+2e8, -1e8, -1e8) rotated by 30 degrees about z: R = -eps * 2e8 / rho^2
+  // along the rotated x axis and zero across it
+  const double c = std::cos(M_PI / 6.0), s = std::sin(M_PI / 6.0);
+  Eigen::Matrix3d Q;
+  Q << c, -s, 0, s, c, 0, 0, 0, 1;
+  const Eigen::Vector3d principal(2.0e8, -1.0e8, -1.0e8);
+  const Eigen::Matrix3d sigma = Q * principal.asDiagonal() * Q.transpose();
+  const double rho = 2700.0, eps = 0.3;
+  const Eigen::Matrix3d R = artificialStress(sigma, rho, eps);
+  const double r_tension = -eps * 2.0e8 / (rho * rho);
+  const Eigen::Vector3d e1 = Q.col(0), e2 = Q.col(1);
+  EXPECT_NEAR(e1.dot(R * e1), r_tension, 1e-9 * std::abs(r_tension));
+  EXPECT_NEAR(e2.dot(R * e2), 0.0, 1e-9 * std::abs(r_tension));
+  EXPECT_NEAR(R(2, 2), 0.0, 1e-9 * std::abs(r_tension));
+  double v[6];
+  toVoigt(R, v);
+  EXPECT_FALSE(isZeroTensor(v));
+}
+
+TEST(ArtificialStress, ShortcutAgreesWithEigenDecompositionOnRandomStresses)
+{
+  // random symmetric stresses around a compressive mean: where every eigenvalue is negative R is
+  // zero, otherwise R carries -eps * (positive eigenvalues) / rho^2 (checked through its trace)
+  std::srand(12345);
+  const double rho = 2700.0, eps = 0.3;
+  int compressed = 0, tension = 0;
+  for (int n = 0; n < 2000; ++n) {
+    Eigen::Matrix3d a = Eigen::Matrix3d::Random() * 1.0e9;
+    Eigen::Matrix3d sigma = 0.5 * (a + a.transpose()) - 0.8e9 * Eigen::Matrix3d::Identity();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(sigma);
+    double positive_sum = 0.0;
+    for (int k = 0; k < 3; ++k) positive_sum += std::max(es.eigenvalues()(k), 0.0);
+    const Eigen::Matrix3d R = artificialStress(sigma, rho, eps);
+    if (positive_sum == 0.0) {
+      ++compressed;
+      EXPECT_TRUE(R.isZero(0.0));
+    } else {
+      ++tension;
+      EXPECT_NEAR(R.trace(), -eps * positive_sum / (rho * rho), 1e-9 * eps * positive_sum / (rho * rho));
+    }
+  }
+  EXPECT_GT(compressed, 100);
+  EXPECT_GT(tension, 100);
+}
