@@ -3,11 +3,14 @@
 
     /usr/bin/python3 bench/run_bench.py [--sizes small,medium] [--ranks 1,2] [--steps N]
                                         [--warmup N] [--repeat N] [--out bench/results]
+                                        [--no-peer]
 
 Runs examples/sphere_plate/in.sphere_plate (through bench/in.bench: the deck's own run is a short
 warm-up, then a measured run of --steps steps) at each named size on each MPI rank count, one run
-after the other, and writes a Markdown table and a CSV to <out>/<date>-<host>.{md,csv}, with the
-LAMMPS logs in <out>/<date>-<host>-logs/. See bench/README.md for what the columns mean.
+after the other, and right after each of them the same problem in LAMMPS' MACHDYN package
+(bench/in.peer_tlsph, pair smd/tlsph; --no-peer skips it), and writes a Markdown table and a CSV
+to <out>/<date>-<host>.{md,csv}, with the LAMMPS logs in <out>/<date>-<host>-logs/. See
+bench/README.md for what the columns mean.
 """
 from __future__ import annotations
 
@@ -33,8 +36,10 @@ from analysis.lammps_log import read_thermo  # noqa: E402
 
 DECK = REPO / "examples" / "sphere_plate" / "in.sphere_plate"
 WRAPPER = REPO / "bench" / "in.bench"
+PEER_DECK = REPO / "bench" / "in.peer_tlsph"
 POTENTIALS = REPO / "potentials"
 SPH_LMP = REPO / "bin" / "sph-lmp"
+BUILD_ENV = REPO / "build" / "sph-impact.env"
 
 # Named sizes: the same physical problem (1 mm sphere at 5 km/s on a 1 mm thick plate of 5.5 mm
 # side, edges held, damage on: the deck's defaults except the side), resolved ever finer. The
@@ -49,11 +54,13 @@ FIXED_VARS = dict(diameter=1, thickness=1, speed=5, damage="yes", hold="yes")
 MPI_ENV = dict(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 # ---------------------------------------------------------------------------------------------
-# PEER COMPARISON (later task, NOT IMPLEMENTED): MACHDYN (pair smd/tlsph, smd/ulsph, built into
-# the same LAMMPS host) on the same geometry and particle counts. It will add a runner beside
-# run_sph_impact() below, registered in CODES under its own name, returning the same RunResult, so
-# that its rows land in the same table/CSV (column "code") and in the report section
-# "Peer comparison: MACHDYN".
+# PEER COMPARISON: MACHDYN (pair smd/tlsph, built into the same LAMMPS host, run with that lmp
+# directly, no plugin) on the same geometry and particle counts: bench/in.peer_tlsph (its header
+# documents every choice). run_machdyn() below is registered in CODES as "machdyn" and returns the
+# same RunResult, so its rows land in the same table/CSV (column "code"); the report section
+# "Peer comparison: MACHDYN" pairs each sph-impact run with the peer run of the same size, rank
+# count and repeat and gives the ratios. The peer's simulated time is its own: fix smd/adjust_dt's
+# elapsed time (thermo column f_dtfix), as that fix changes dt behind LAMMPS' `time` keyword.
 # ---------------------------------------------------------------------------------------------
 
 
@@ -80,6 +87,8 @@ class RunResult:
     rss_ranks_kb: list[int] = field(default_factory=list)
     best: bool = False
     parallel_eff: float = float("nan")
+    tlsph_partners: float = float("nan")     # peer only: tlsph reference neighbours per particle
+    failed_particles: int = 0                # peer only: particles tlsph gave up on (mol < 0)
 
     # derived quantities
     @property
@@ -117,10 +126,14 @@ _BUILDS = re.compile(r"^Neighbor list builds = (\d+)")
 _DANGER = re.compile(r"^Dangerous builds = (\d+)")
 _MEM = re.compile(r"^Per MPI rank memory allocation \(min/avg/max\) = \S+ \| \S+ \| (\S+) Mbytes")
 _RSS = re.compile(r"Maximum resident set size \(kbytes\): (\d+)")
+_PARTNERS = re.compile(r"^\s*average # of neighbors/particle in group tlsph = (\S+)")
 
 
-def parse_log(result: RunResult, log: Path) -> None:
-    """Fill `result` from the LAMMPS log: the last run's figures (the measured run)."""
+def parse_log(result: RunResult, log: Path, time_column: str = "Time") -> None:
+    """Fill `result` from the LAMMPS log: the last run's figures (the measured run).
+
+    `time_column` is the thermo column of the simulated time: LAMMPS' `Time` for our deck, the
+    elapsed time of fix smd/adjust_dt (`f_dtfix`) for the MACHDYN peer."""
     text = log.read_text(errors="replace")
     last = lambda rx: [m for m in (rx.match(line) for line in text.splitlines()) if m]  # noqa: E731
     loops = last(_LOOP)
@@ -148,29 +161,31 @@ def parse_log(result: RunResult, log: Path) -> None:
     if mems:    # peak over the log (warm-up and measured run)
         result.lammps_mem_max_rank_mb = max(float(m.group(1)) for m in mems)
     thermo = read_thermo(log)[-1]
-    time = thermo["Time"]
+    if time_column not in thermo.columns:
+        raise ValueError(f"{log}: the measured run has no thermo column {time_column}")
+    time = thermo[time_column]
     if len(time) < 2 or result.steps == 0:
         raise ValueError(f"{log}: the measured run has fewer than two thermo rows")
     result.sim_time_per_step_s = float(time[-1] - time[0]) / result.steps
+    partners = last(_PARTNERS)
+    if partners:
+        result.tlsph_partners = float(partners[-1].group(1))
+    if "v_nfailed" in thermo.columns:
+        result.failed_particles = int(round(thermo.last("v_nfailed")))
 
 
-def run_sph_impact(size: str, ranks: int, repeat: int, args, logdir: Path) -> RunResult:
-    """One run of the impact deck with the plugin; peak RSS per rank from GNU time -v."""
-    spec = SIZES[size]
-    result = RunResult("sph-impact", size, ranks, repeat, spec["dx"], spec["side"])
-    name = f"{size}-np{ranks}" + (f"-r{repeat}" if args.repeat > 1 else "")
+def run_lammps(result: RunResult, name: str, exe: Path, deck: Path, lmp_vars: dict, args,
+               logdir: Path, time_column: str) -> RunResult:
+    """One LAMMPS run of `deck` on result.ranks ranks; peak RSS per rank from GNU time -v."""
     work = Path(tempfile.mkdtemp(prefix=f"sph-bench-{name}-", dir="/tmp"))
     log = work / "log.lammps"
-    lmp_vars = dict(deck=DECK, potentials=POTENTIALS, steps=args.warmup, measure=args.steps,
-                    every=args.warmup + args.steps, dx=spec["dx"], side=spec["side"],
-                    **FIXED_VARS)
-    lmp_args = [str(SPH_LMP), "-in", str(WRAPPER), "-log", str(log), "-screen", "none"]
+    lmp_args = [str(exe), "-in", str(deck), "-log", str(log), "-screen", "none"]
     for key, value in lmp_vars.items():
         lmp_args += ["-var", key, str(value)]
     # each rank under GNU time: $0 is the output prefix, the rank comes from Open MPI's env
     timed = ["/bin/sh", "-c",
              'exec /usr/bin/time -v -o "$0.$OMPI_COMM_WORLD_RANK" "$@"', str(work / "time")]
-    cmd = (["mpirun", "-np", str(ranks), "--oversubscribe"] + shlex.split(args.mpirun_args)
+    cmd = (["mpirun", "-np", str(result.ranks), "--oversubscribe"] + shlex.split(args.mpirun_args)
            + timed + lmp_args)
     env = dict(os.environ, **MPI_ENV)
     (work / "command").write_text(shlex.join(cmd) + "\n")
@@ -185,8 +200,8 @@ def run_sph_impact(size: str, ranks: int, repeat: int, args, logdir: Path) -> Ru
         if proc.returncode != 0:
             tail = [line for line in proc.stdout.splitlines() if line.strip()][-1:] or [""]
             raise RuntimeError(f"exit status {proc.returncode}: {tail[0].strip()}")
-        parse_log(result, log)
-        for rank in range(ranks):
+        parse_log(result, log, time_column)
+        for rank in range(result.ranks):
             found = _RSS.search((work / f"time.{rank}").read_text())
             if found:
                 result.rss_ranks_kb.append(int(found.group(1)))
@@ -196,7 +211,51 @@ def run_sph_impact(size: str, ranks: int, repeat: int, args, logdir: Path) -> Ru
     return result
 
 
-CODES = {"sph-impact": run_sph_impact}    # MACHDYN peer: later task (see PEER COMPARISON above)
+def run_name(size: str, ranks: int, repeat: int, args) -> str:
+    return f"{size}-np{ranks}" + (f"-r{repeat}" if args.repeat > 1 else "")
+
+
+def run_sph_impact(size: str, ranks: int, repeat: int, args, logdir: Path) -> RunResult:
+    """One run of the impact deck with the plugin (bin/sph-lmp)."""
+    spec = SIZES[size]
+    result = RunResult("sph-impact", size, ranks, repeat, spec["dx"], spec["side"])
+    lmp_vars = dict(deck=DECK, potentials=POTENTIALS, steps=args.warmup, measure=args.steps,
+                    every=args.warmup + args.steps, dx=spec["dx"], side=spec["side"],
+                    **FIXED_VARS)
+    return run_lammps(result, run_name(size, ranks, repeat, args), SPH_LMP, WRAPPER, lmp_vars,
+                      args, logdir, "Time")
+
+
+def peer_lmp() -> Path:
+    """The host lmp the plugin build was configured with (it has MACHDYN): the peer runs on it
+    directly, without the plugin. SPH_IMPACT_LMP overrides it, as for bin/sph-lmp."""
+    if os.environ.get("SPH_IMPACT_LMP"):
+        return Path(os.environ["SPH_IMPACT_LMP"])
+    env_file = BUILD_ENV.read_text() if BUILD_ENV.is_file() else ""
+    found = re.search(r'^SPH_IMPACT_BUILT_LMP="([^"]*)"', env_file, re.M)
+    if not found or not found.group(1):
+        raise RuntimeError(f"no SPH_IMPACT_BUILT_LMP in {BUILD_ENV}: run scripts/setup.sh first")
+    return Path(found.group(1))
+
+
+def run_machdyn(size: str, ranks: int, repeat: int, args, logdir: Path) -> RunResult:
+    """One run of the same problem in MACHDYN smd/tlsph (bench/in.peer_tlsph) on the host lmp."""
+    spec = SIZES[size]
+    result = RunResult("machdyn", size, ranks, repeat, spec["dx"], spec["side"])
+    try:
+        exe = peer_lmp()
+    except (RuntimeError, OSError) as err:
+        result.error = str(err)
+        return result
+    lmp_vars = dict(steps=args.warmup, measure=args.steps, every=args.warmup + args.steps,
+                    dx=spec["dx"], side=spec["side"], thickness=FIXED_VARS["thickness"],
+                    diameter=FIXED_VARS["diameter"], speed=FIXED_VARS["speed"])
+    return run_lammps(result, "machdyn-" + run_name(size, ranks, repeat, args), exe, PEER_DECK,
+                      lmp_vars, args, logdir, "f_dtfix")
+
+
+CODES = {"sph-impact": run_sph_impact, "machdyn": run_machdyn}    # see PEER COMPARISON above
+OURS, PEER = "sph-impact", "machdyn"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -224,6 +283,17 @@ COLUMNS = [  # (CSV name, Markdown header, value, format)
 ]
 CSV_EXTRA = ["repeat", "best", "dx_mm", "side_mm", "dangerous_builds", "lammps_ave_neighs_atom",
              "rss_ranks_kb", "log", "error"]
+# peer comparison, on the sph-impact rows: the MACHDYN run of the same size, ranks and repeat (run
+# right after it); on machdyn rows: its tlsph reference neighbours and given-up particles
+PEER_CSV = [  # (CSV name, value of the peer run)
+    ("peer_particle_steps_per_s_per_core", lambda p: p.particle_steps_per_s_per_core),
+    ("peer_wall_s_per_sim_us", lambda p: p.wall_s_per_sim_us),
+    ("peer_neigh_half", lambda p: p.neigh_half),
+    ("peer_lammps_mem_bytes_per_particle", lambda p: p.lammps_mem_bytes_per_particle),
+    ("peer_rss_bytes_per_particle", lambda p: p.rss_bytes_per_particle),
+]
+RATIO_CSV = ["throughput_ratio_ours_over_peer", "time_to_solution_ratio_peer_over_ours"]
+PEER_EXTRA = ["tlsph_partners", "failed_particles"]
 
 
 def fmt(value, spec: str) -> str:
@@ -246,10 +316,20 @@ def markdown_table(rows: list[RunResult]) -> str:
     return "\n".join(lines)
 
 
+def ratios(ours: RunResult, peer: RunResult | None) -> tuple[float, float]:
+    """(throughput ours/peer, time to solution peer/ours): > 1 means we are faster."""
+    if peer is None or ours.error or peer.error:
+        return float("nan"), float("nan")
+    return (ours.particle_steps_per_s_per_core / peer.particle_steps_per_s_per_core,
+            peer.wall_s_per_sim_us / ours.wall_s_per_sim_us)
+
+
 def write_csv(path: Path, results: list[RunResult]) -> None:
+    peers = {(r.size, r.ranks, r.repeat): r for r in results if r.code == PEER}
     with path.open("w", newline="") as handle:
         out = csv.writer(handle)
-        out.writerow([c[0] for c in COLUMNS] + CSV_EXTRA)
+        out.writerow([c[0] for c in COLUMNS] + CSV_EXTRA + [c[0] for c in PEER_CSV] + RATIO_CSV
+                     + PEER_EXTRA)
         for r in results:
             if r.error:
                 values = [r.code, r.size, r.ranks] + [""] * (len(COLUMNS) - 3)
@@ -257,7 +337,60 @@ def write_csv(path: Path, results: list[RunResult]) -> None:
                 values = [c[2](r) for c in COLUMNS]
             values += [r.repeat, int(r.best), r.dx_mm, r.side_mm, r.dangerous_builds,
                        r.lammps_ave_neighs_atom, " ".join(map(str, r.rss_ranks_kb)), r.log, r.error]
+            peer = peers.get((r.size, r.ranks, r.repeat)) if r.code == OURS else None
+            if peer is not None and not peer.error:
+                values += [c[1](peer) for c in PEER_CSV]
+            else:
+                values += [""] * len(PEER_CSV)
+            values += list(ratios(r, peer)) if r.code == OURS else [""] * len(RATIO_CSV)
+            values += ([r.tlsph_partners, r.failed_particles] if r.code == PEER
+                       else [""] * len(PEER_EXTRA))
             out.writerow(["" if isinstance(v, float) and v != v else v for v in values])
+
+
+COMPARISON = [  # (Markdown header, value of (ours, peer), format)
+    ("size", lambda o, p: o.size, "{}"),
+    ("ranks", lambda o, p: o.ranks, "{}"),
+    ("particles", lambda o, p: o.particles, "{}"),
+    ("ours particle-steps/s/core", lambda o, p: o.particle_steps_per_s_per_core, "{:.3g}"),
+    ("peer particle-steps/s/core", lambda o, p: p.particle_steps_per_s_per_core, "{:.3g}"),
+    ("throughput ours/peer", lambda o, p: ratios(o, p)[0], "{:.2f}"),
+    ("ours sim. time/step ns", lambda o, p: o.sim_time_per_step_s * 1e9, "{:.3f}"),
+    ("peer sim. time/step ns", lambda o, p: p.sim_time_per_step_s * 1e9, "{:.3f}"),
+    ("ours wall s per sim. us", lambda o, p: o.wall_s_per_sim_us, "{:.1f}"),
+    ("peer wall s per sim. us", lambda o, p: p.wall_s_per_sim_us, "{:.1f}"),
+    ("time to solution peer/ours", lambda o, p: ratios(o, p)[1], "{:.2f}"),
+    ("ours neighbours/particle (half list)", lambda o, p: o.neigh_half, "{:.1f}"),
+    ("peer neighbours/particle (half list)", lambda o, p: p.neigh_half, "{:.1f}"),
+    ("peer tlsph partners/particle", lambda o, p: p.tlsph_partners, "{:.1f}"),
+    ("ours LAMMPS mem B/particle", lambda o, p: o.lammps_mem_bytes_per_particle, "{:.0f}"),
+    ("peer LAMMPS mem B/particle", lambda o, p: p.lammps_mem_bytes_per_particle, "{:.0f}"),
+    ("ours peak RSS B/particle", lambda o, p: o.rss_bytes_per_particle, "{:.0f}"),
+    ("peer peak RSS B/particle", lambda o, p: p.rss_bytes_per_particle, "{:.0f}"),
+    ("peer given-up particles", lambda o, p: p.failed_particles, "{}"),
+]
+
+
+def comparison_table(results: list[RunResult]) -> str:
+    """Best sph-impact run of each size/ranks beside the peer run of the same repeat."""
+    peers = {(r.size, r.ranks, r.repeat): r for r in results if r.code == PEER}
+    lines = ["| " + " | ".join(c[0] for c in COMPARISON) + " |",
+             "|" + "|".join("---" if c[0] == "size" else "---:" for c in COMPARISON) + "|"]
+    shown = set()
+    for o in results:
+        if o.code != OURS or (o.size, o.ranks) in shown or not (o.best or o.error):
+            continue
+        shown.add((o.size, o.ranks))
+        p = peers.get((o.size, o.ranks, o.repeat))
+        if o.error or p is None or p.error:
+            why = ("ours FAILED" if o.error else "peer FAILED: " + p.error if p is not None
+                   else "no peer run")
+            cells = [o.size, str(o.ranks), why.replace("|", "/")]
+            cells += [""] * (len(COMPARISON) - len(cells))
+        else:
+            cells = [fmt(c[1](o, p), c[2]) for c in COMPARISON]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def machine_info() -> dict[str, str]:
@@ -294,6 +427,10 @@ def write_report(path: Path, results: list[RunResult], args, info: dict[str, str
                  started: datetime.datetime) -> str:
     best = [r for r in results if r.best or r.error]
     table = markdown_table(best)
+    peer_table = comparison_table(results) if args.peer else ""
+    peer_line = ("Peer: the same problem in MACHDYN smd/tlsph (`bench/in.peer_tlsph`, host lmp "
+                 "without the plugin),\nright after each sph-impact run, same warm-up and "
+                 "measured steps (rows code = machdyn).\n" if args.peer else "")
     repeats = (f"Best (shortest Loop time) of {args.repeat} repeats; every run is in the CSV."
                if args.repeat > 1 else "")
     sizes = ", ".join(f"{s} = dx {SIZES[s]['dx']} mm, side {SIZES[s]['side']} mm"
@@ -308,14 +445,14 @@ Command: `{shlex.join(sys.argv)}`
 Deck: `examples/sphere_plate/in.sphere_plate` via `bench/in.bench`: {args.warmup} warm-up steps,
 then {args.steps} measured steps (Loop time of the measured run only); sphere diameter 1 mm, plate
 thickness 1 mm, 5 km/s, damage on, edges held; ranks run one after the other.
-Sizes: {sizes}.
+{peer_line}Sizes: {sizes}.
 {repeats}
 
 Only the ratios within this table are meaningful (same machine, same invocation), and only if the
 machine was otherwise idle: check "CPU use %" (LAMMPS' own figure; below ~95 % means the ranks
 were not getting a full core). See bench/README.md.
 
-## sph-impact
+## sph-impact{" and MACHDYN" if args.peer else ""}
 
 {table}
 
@@ -329,11 +466,26 @@ size" of GNU `/usr/bin/time -v` around each rank / particles (includes the libra
 
 ## Peer comparison: MACHDYN (smd/tlsph)
 
-Not implemented yet (later task): the same geometry and particle counts with LAMMPS' MACHDYN
-package, in the same invocation, as rows with code = machdyn in the table above.
-"""
+""" + (f"""The same problem in LAMMPS' MACHDYN package, `bench/in.peer_tlsph` (pair smd/tlsph plus
+smd/hertz contact between sphere and plate, kernel diameter 3 dx, fix smd/adjust_dt 0.1, no
+failure model), run on the plain host lmp right after each sph-impact run with the same size,
+ranks, warm-up and measured steps (rows code = machdyn above). Each code advances its own
+simulated time: ours LAMMPS' `Time`, the peer fix smd/adjust_dt's elapsed time (`f_dtfix`).
+Best sph-impact run (per size and ranks) against the peer run of the same repeat:
+
+{peer_table}
+
+throughput ours/peer = particle-steps/s/core of ours / of the peer; time to solution peer/ours =
+the peer's wall s per simulated us / ours. Both > 1 mean sph-impact is faster. Neighbours: both
+LAMMPS "Neighs:" x ranks / particles; the peer runs newton off (tlsph requires it), so on more
+than one rank its pairs across the rank boundary are counted on both ranks. "tlsph partners" =
+tlsph's own reference neighbours within its kernel (full count, from the log), which its pair
+loops use instead of the LAMMPS list. "given-up particles" = particles with det F out of tlsph's
+range (molecule ID set to -1, no longer interacting by SPH; they stay in the run).
+""" if args.peer else "Not run in this invocation (--no-peer).\n")
     path.write_text(text)
-    return table
+    return table + ("\n\nPeer comparison (MACHDYN smd/tlsph):\n\n" + peer_table if args.peer
+                    else "")
 
 
 def unique_stem(out: Path, stem: str) -> str:
@@ -358,6 +510,9 @@ def main(argv=None) -> int:
                         help="folder for the report, CSV and logs (bench/results)")
     parser.add_argument("--mpirun-args", default="",
                         help="extra mpirun arguments, e.g. '--bind-to none'")
+    parser.add_argument("--peer", action=argparse.BooleanOptionalAction, default=True,
+                        help="also run the MACHDYN smd/tlsph peer (bench/in.peer_tlsph) right "
+                             "after each of our runs (default: on; --no-peer skips it)")
     args = parser.parse_args(argv)
     args.sizes = [s for s in args.sizes.split(",") if s]
     unknown = [s for s in args.sizes if s not in SIZES]
@@ -384,11 +539,12 @@ def main(argv=None) -> int:
         print(f"run_bench: WARNING: load average {load1:.2f}: the machine is not idle, the "
               "timings will be disturbed", file=sys.stderr)
 
+    codes = {c: f for c, f in CODES.items() if args.peer or c != PEER}
     results: list[RunResult] = []
     for repeat in range(1, args.repeat + 1):
         for size in args.sizes:
             for ranks in args.ranks:
-                for code, runner in CODES.items():
+                for code, runner in codes.items():
                     print(f"run_bench: {code} {size} ({SIZES[size]['particles']} particles) on "
                           f"{ranks} rank(s), repeat {repeat}/{args.repeat} ...", flush=True)
                     r = runner(size, ranks, repeat, args, logdir)
@@ -400,6 +556,10 @@ def main(argv=None) -> int:
                                   f"{SIZES[size]['particles']}", file=sys.stderr)
                         print(f"run_bench:   Loop time {r.loop_time_s:.2f} s for {r.steps} "
                               f"steps with {r.particles} atoms", flush=True)
+                        if r.failed_particles:
+                            print(f"run_bench: NOTE: {code} gave up on {r.failed_particles} "
+                                  "particle(s) (det F out of range; they stay in the run)",
+                                  file=sys.stderr)
                     results.append(r)
 
     # best repeat of each (code, size, ranks), then parallel efficiency against 1 rank
