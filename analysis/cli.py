@@ -72,6 +72,9 @@ def _crater_options(parser):
     g.add_argument("--material", choices=("plate", "body"), default="plate",
                    help="target particles: plate material of the target body (default) or the "
                    "whole target body")
+    g.add_argument("--body-speed", type=float, default=0.25,
+                   help="for the perforation test, target particles faster than this fraction of "
+                   "the impact speed are debris, not plate (0.25)")
 
 
 def _witness_options(parser):
@@ -163,7 +166,8 @@ def _pipeline_options(args):
     from analysis.pipeline import Options
     a = lambda name, default=None: getattr(args, name, default)  # noqa: E731
     return Options(crater={"ring_width": a("ring_width"), "sectors": a("sectors", 16),
-                           "slab": a("slab"), "material": a("material", "plate")},
+                           "slab": a("slab"), "material": a("material", "plate"),
+                           "body_speed": a("body_speed", 0.25)},
                    witness={"distance": a("distance", 0.05), "radius": a("radius", 0.005),
                             "scar_factor": a("scar_factor", 2.0),
                             "method": a("clustering", "disk"), "plate_size": a("plate_size")},

@@ -36,10 +36,13 @@ Cross-sections (like the study's Fig. 5): the particles of T in the slab |y - y_
 width w centred at k w, highest particle per bin); each half's ridge is found as above and
 D_x = r_ridge(+x) + r_ridge(-x). D_y likewise on the slab |x - x_c| < s.
 
-Perforation: r_min = smallest distance from the axis of a particle of T, at any z (a line of
-sight along the axis through the whole plate). Perforated when r_min > dx, i.e. the open
-channel around the axis, taken as 2 r_min - dx wide (particles of diameter dx), is wider than
-one spacing; hole diameter D_hole = 2 r_min - dx (0 when not perforated).
+Perforation: the plate body B = the particles of T slower than f_body V (V the impact speed,
+f_body = 0.25 by default, `body_speed`): a debris cloud that has gone through the plate but is
+still linked to it (class 0) moves at a good fraction of V and is not plate. r_min = smallest
+distance from the axis of a particle of B, at any z (a line of sight along the axis through the
+whole plate). Perforated when r_min > dx, i.e. the open channel around the axis, taken as
+2 r_min - dx wide (particles of diameter dx), is wider than one spacing; hole diameter
+D_hole = 2 r_min - dx (0 when not perforated). Without a known impact speed B = T.
 
 Rear damage: bulge height h_b = z_rear - min_k z_bot(r_k) (> 0: the rear surface moved
 backwards, -z); bulge radius r_b = the radius of the outermost ring of the run of consecutive
@@ -192,8 +195,11 @@ def find_ridge(profile: Profile, dx: float) -> Ridge:
 
 def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 16,
                    slab: float | None = None, r_max: float | None = None,
-                   material: str = "plate") -> CraterResult:
-    """Front crater, cross-sections, perforation and rear bulge of the case's analysed frame."""
+                   material: str = "plate", body_speed: float = 0.25) -> CraterResult:
+    """Front crater, cross-sections, perforation and rear bulge of the case's analysed frame.
+
+    body_speed: particles of the target faster than body_speed x the impact speed are not part of
+    the plate for the perforation test (module docstring)."""
     g = case.geometry
     dx = g.dx
     w = ring_width or dx
@@ -224,9 +230,14 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
         a, b = find_ridge(plus, dx), find_ridge(minus, dx)
         cross.append(a.radius + b.radius if found and a.found and b.found else math.nan)
     r = np.hypot(x - g.axis[0], y - g.axis[1])
-    r_min = float(r.min())
+    body = np.ones(len(r), dtype=bool)
+    if math.isfinite(case.impact_speed) and case.impact_speed > 0:
+        f = case.frame
+        speed = np.sqrt(f["vx"][mask] ** 2 + f["vy"][mask] ** 2 + f["vz"][mask] ** 2)
+        body = speed < body_speed * case.impact_speed
+    r_min = float(r[body].min()) if body.any() else math.inf
     perforated = r_min > dx
-    hole = 2 * r_min - dx if perforated else 0.0
+    hole = 2 * r_min - dx if perforated and math.isfinite(r_min) else 0.0
     lowest = np.nanmin(rear.z) if np.isfinite(rear.z).any() else math.nan
     bulge_height = g.z_rear - lowest
     bulge_radius = 0.0

@@ -54,6 +54,28 @@ def test_perforated_plate_and_hole_diameter(tmp_path):
     assert abs(result.diameter - 2.6e-3) <= DX
 
 
+def test_debris_cloud_linked_to_the_plate_does_not_close_the_hole(tmp_path):
+    # the cloud behind the hole is still class 0 (linked to the plate by a chain of particles) but
+    # moves at 0.6 V: it is debris, and the line of sight through the plate body is open
+    hole = 0.45e-3
+    plate = crater_plate(1.3e-3, hole_radius=hole)
+    n = 40
+    cloud = particles(np.zeros(n), np.zeros(n), -11 * DX - DX * np.arange(n), cls=0,
+                      v=(0.0, 0.0, -3000.0))
+    case = _case(tmp_path, join(plate, cloud))
+    assert case.impact_speed == pytest.approx(5000.0)
+    result = measure_crater(case)
+    assert result.perforated
+    assert abs(result.hole_diameter - 2 * hole) <= DX
+    # the same column moving slowly is a bulge of the plate: no line of sight
+    slow = particles(np.zeros(n), np.zeros(n), -11 * DX - DX * np.arange(n), cls=0,
+                     v=(0.0, 0.0, -300.0))
+    closed = measure_crater(_case(tmp_path, join(plate, slow), name="dump.slow"))
+    assert not closed.perforated and closed.hole_diameter == 0
+    # and with every target particle counted as plate (body_speed large) the cloud closes it
+    assert not measure_crater(case, body_speed=10.0).perforated
+
+
 def test_blind_hole_is_not_perforated(tmp_path):
     case = _case(tmp_path, crater_plate(1.3e-3, hole_radius=0.45e-3, blind=True))
     result = measure_crater(case)
