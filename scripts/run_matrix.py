@@ -37,8 +37,9 @@ PYTHON = "/usr/bin/python3"
 
 SPEEDS = (1.0, 3.0, 5.0, 7.0, 10.0)          # km/s
 THICKNESSES = (1.0, 2.0, 4.0)                # mm
-DEFAULT_TIME_US = 10.0                       # the deck's default `time`
-PRESETS = {"quick": {"dx": 0.1, "side": 8.0}, "paper": {"dx": 0.05, "side": 20.0}}
+# the deck's presets: spacing (mm), plate side (mm) and default simulated time (us)
+PRESETS = {"quick": {"dx": 0.125, "side": 8.0, "time": 4.0},
+           "paper": {"dx": 0.05, "side": 20.0, "time": 10.0}}
 DIAMETER = 1.0                               # mm, the deck's default sphere
 
 DONE = "impact.done"
@@ -411,12 +412,13 @@ def parse_args(argv=None):
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog="See doc/impact_decks.md.")
     p.add_argument("--resolution", choices=sorted(PRESETS), default="quick",
-                   help="deck preset: quick (dx 0.1 mm, 8 mm plate) or paper (0.05 mm, 20 mm)")
+                   help="deck preset: quick (dx 0.125 mm, 8 mm plate, 4 us) or paper (0.05 mm, 20 mm, 10 us)")
     p.add_argument("--speeds", type=number_list, default=list(SPEEDS), help="km/s (default 1,3,5,7,10)")
     p.add_argument("--thicknesses", type=number_list, default=list(THICKNESSES), help="mm (default 1,2,4)")
     p.add_argument("--ranks", type=int, default=1, help="MPI ranks per case (default 1)")
     p.add_argument("--out", type=Path, default=Path("runs"), help="output root (default ./runs)")
-    p.add_argument("--time", type=float, default=DEFAULT_TIME_US, help=f"simulated time, us (default {DEFAULT_TIME_US:g})")
+    p.add_argument("--time", type=float,
+                   help="simulated time, us (default: the preset's, quick 4, paper 10)")
     p.add_argument("--materials", choices=("literature", "study"), default="literature")
     p.add_argument("--every", type=int, help="thermo interval, steps (deck default 100)")
     p.add_argument("--dumpevery", type=int, help="dump interval, steps (deck default 10 x every; 0: first and last frame)")
@@ -432,6 +434,8 @@ def parse_args(argv=None):
     args = p.parse_args(argv)
     if args.ranks < 1:
         p.error("--ranks must be >= 1")
+    if args.time is None:
+        args.time = PRESETS[args.resolution]["time"]
     if args.time <= 0:
         p.error("--time must be > 0")
     args.var = dict(args.var)

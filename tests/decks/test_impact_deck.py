@@ -18,8 +18,8 @@ from deckrun import LAUNCHER, POTENTIALS, REPO
 
 DECK = REPO / "examples" / "impact" / "in.impact"
 RUNNER = REPO / "scripts" / "run_matrix.py"
-# quick resolution (dx 0.1 mm) on a 2 mm plate: 4908 particles, about 160 steps
-TINY = {"resolution": "quick", "side": 2, "thickness": 1, "speed": 5, "time": 0.25,
+# quick resolution at dx 0.1 mm on a 2 mm plate: 4908 particles, about 160 steps
+TINY = {"resolution": "quick", "dx": 0.1, "side": 2, "thickness": 1, "speed": 5, "time": 0.25,
         "every": 20, "dumpevery": 40, "restartevery": 40, "digits": 17, "potentials": POTENTIALS}
 EJECTA = [f"c_ej[{k}]" for k in range(1, 13)]
 COLUMNS = ("id type x y z vx vy vz f_sph[1] f_sph[2] f_sph[3] f_sph[4] f_sph[6] f_sph[8] "
@@ -146,8 +146,8 @@ def test_matrix_dry_run_lists_15_cases_and_skips_done(tmp_path):
     assert set(row) == names
     assert "skipped (done" in row["v5_t2"]
     assert "would resume from restart.2000" in row["v7_t4"]
-    assert "would run" in row["v1_t1"] and "66,108 particles" in row["v1_t1"]
-    assert "262,938 particles" in row["v10_t4"]
+    assert "would run" in row["v1_t1"] and "34,056 particles" in row["v1_t1"]
+    assert "135,456 particles" in row["v10_t4"]
     assert sum("would run" in l for l in lines) == 13
     # a longer --time makes the done case one to extend; the dry run touches nothing
     rc, text = runner("--dry-run", "--out", out, "--time", 20, "--speeds", "5", "--thicknesses", "2")
