@@ -1,0 +1,82 @@
+"""Regression of the `quick` matrix (examples/impact, scripts/run_matrix.py): rerun cases and compare
+their answers (front crater diameter, perforated, front and rear ejecta mass, largest fragment, no
+lost mass) with tests/regression/quick_reference.json, within the tolerances stored there. Those
+come from the measured spread between rank counts (doc/impact_decks.md, "Regression"); the
+reference values are the matrix run on 1 rank, this test runs on 2, so it checks a code change and
+the rank-count independence at once.
+
+CI runs the thinnest plate at three speeds (1, 5 and 10 km/s, about 6 minutes on 2 cores). The whole
+matrix on demand (about an hour and a half on 2 cores):
+
+    SPH_IMPACT_REGRESSION=full ctest --test-dir build -R regression --output-on-failure
+"""
+# ctest: mpi
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from deckrun import REPO
+
+sys.path.insert(0, str(REPO / "tests" / "regression"))
+from collect import answers  # noqa: E402
+
+REFERENCE = json.loads((REPO / "tests" / "regression" / "quick_reference.json").read_text())
+RUNNER = REPO / "scripts" / "run_matrix.py"
+SUBSET = ["v1_t1", "v5_t1", "v10_t1"]
+FULL = os.environ.get("SPH_IMPACT_REGRESSION", "") == "full"
+CASES = sorted(REFERENCE["cases"]) if FULL else SUBSET
+RANKS = int(os.environ.get("SPH_IMPACT_REGRESSION_RANKS", "2"))
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def speed_thickness(name: str) -> tuple[str, str]:
+    speed, thickness = name[1:].split("_t")
+    return speed, thickness
+
+
+@pytest.fixture(scope="module")
+def rerun(tmp_path_factory):
+    """All the cases in one runner call (it skips none: the folder is new)."""
+    out = tmp_path_factory.mktemp("regression")
+    speeds = sorted({speed_thickness(c)[0] for c in CASES}, key=float)
+    thicknesses = sorted({speed_thickness(c)[1] for c in CASES}, key=float)
+    command = [sys.executable, str(RUNNER), "--resolution", "quick", "--ranks", str(RANKS),
+               "--out", str(out), "--analyse", "--speeds", ",".join(speeds),
+               "--thicknesses", ",".join(thicknesses)]
+    proc = subprocess.run(command, env=ENV, capture_output=True, text=True, timeout=6 * 3600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return out / "quick", proc.stdout
+
+
+def within(name: str, value, reference) -> tuple[bool, str]:
+    tolerance = REFERENCE["tolerances"][name]
+    if reference is None or value is None:
+        return value is reference, f"{name}: {value} (reference {reference})"
+    allowed = max(tolerance.get("abs", 0.0), tolerance.get("rel", 0.0) * abs(reference))
+    return abs(value - reference) <= allowed, (
+        f"{name}: {value:.4g} vs reference {reference:.4g} (allowed +-{allowed:.3g})")
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_case_matches_reference(rerun, case):
+    root, output = rerun
+    assert (root / case / "impact.done").is_file(), output[-2000:]
+    got = answers(root / case)
+    ref = REFERENCE["cases"][case]
+    # nothing is lost: the compute's lost mass (initial - target - ejecta) is round-off only
+    assert abs(got["lost_mass_mg"]) < 1e-6
+    assert got["time_us"] >= REFERENCE["time_us"]
+    problems = []
+    for name in REFERENCE["tolerances"]:
+        ok, text = within(name, got[name], ref[name])
+        if not ok:
+            problems.append(text)
+    # perforation is a yes/no answer: it must agree unless the reference marks it borderline
+    if got["perforated"] != ref["perforated"] and not ref.get("perforation_borderline", False):
+        problems.append(f"perforated: {got['perforated']} (reference {ref['perforated']})")
+    assert not problems, f"{case}: " + "; ".join(problems)

@@ -1,0 +1,69 @@
+"""The regression answers of one finished case folder of scripts/run_matrix.py (--analyse).
+
+    answers(folder) -> dict of the regression quantities
+
+From the analysis (<folder>/analysis/answers.json, `python3 -m analysis all`): front crater
+diameter, perforated, hole diameter. From the compute's last thermo row of log.lammps (compute
+sph/ejecta `ej`): front and rear ejecta mass and the largest fragment mass (c_ej[2], c_ej[4],
+c_ej[6], kg -> mg), the lost mass (c_ej[10]) and the number of failed particles.
+
+Run as a script it writes the reference file from a matrix folder:
+
+    /usr/bin/python3 tests/regression/collect.py <matrix out>/quick > tests/regression/quick_reference.json
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO))
+
+from analysis.lammps_log import read_thermo  # noqa: E402
+
+MG = 1.0e6      # kg -> mg
+QUANTITIES = ("crater_diameter_mm", "perforated", "hole_diameter_mm", "front_ejecta_mass_mg",
+              "rear_ejecta_mass_mg", "largest_fragment_mass_mg", "lost_mass_mg", "failed_particles",
+              "time_us")
+
+
+def answers(folder: str | Path) -> dict[str, object]:
+    folder = Path(folder)
+    analysed = json.loads((folder / "analysis" / "answers.json").read_text())
+    last = read_thermo(folder / "log.lammps")[-1]
+    row = {name: last.last(name) for name in last.columns}
+    result = {
+        "crater_diameter_mm": analysed.get("crater_diameter_mm"),
+        "perforated": bool(analysed.get("perforated")),
+        "hole_diameter_mm": analysed.get("hole_diameter_mm"),
+        "front_ejecta_mass_mg": row["c_ej[2]"] * MG,
+        "rear_ejecta_mass_mg": row["c_ej[4]"] * MG,
+        "largest_fragment_mass_mg": row["c_ej[6]"] * MG,
+        "lost_mass_mg": row["c_ej[10]"] * MG,
+        "failed_particles": int(row["f_damage"]),
+        "time_us": row["Time"] * 1e6,
+    }
+    for key, value in result.items():
+        if isinstance(value, float) and math.isnan(value):
+            result[key] = None
+    return result
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) != 1:
+        print(__doc__, file=sys.stderr)
+        return 2
+    root = Path(argv[0])
+    cases = {}
+    for folder in sorted(root.glob("v*_t*")):
+        if (folder / "impact.done").is_file() and (folder / "analysis" / "answers.json").is_file():
+            cases[folder.name] = answers(folder)
+    json.dump({"cases": cases}, sys.stdout, indent=1, sort_keys=True)
+    print()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
