@@ -71,6 +71,11 @@ def test_case_matches_reference(rerun, case):
     # nothing is lost: the compute's lost mass (initial - target - ejecta) is round-off only
     assert abs(got["lost_mass_mg"]) < 1e-6
     assert got["time_us"] >= REFERENCE["time_us"]
+    # the analysis of a real run makes physical sense: the crater is wider than the 1 mm projectile
+    # and the dump's mass bookkeeping matches the compute's thermo columns to round-off
+    analysed = json.loads((root / case / "analysis" / "answers.json").read_text())
+    assert analysed["crater_found"] and analysed["crater_diameter_mm"] > 1.0
+    assert analysed["log_check_max_rel_diff"] < 1e-8, analysed["log_check_worst"]
     problems = []
     for name in REFERENCE["tolerances"]:
         ok, text = within(name, got[name], ref[name])
