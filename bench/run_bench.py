@@ -226,16 +226,22 @@ def run_sph_impact(size: str, ranks: int, repeat: int, args, logdir: Path) -> Ru
                       args, logdir, "Time")
 
 
+def build_env_value(name: str) -> str:
+    """A value of build/sph-impact.env (written by CMake: NAME="value" lines); "" if absent."""
+    env_file = BUILD_ENV.read_text() if BUILD_ENV.is_file() else ""
+    found = re.search(rf'^{name}="([^"]*)"', env_file, re.M)
+    return found.group(1) if found else ""
+
+
 def peer_lmp() -> Path:
     """The host lmp the plugin build was configured with (it has MACHDYN): the peer runs on it
     directly, without the plugin. SPH_IMPACT_LMP overrides it, as for bin/sph-lmp."""
     if os.environ.get("SPH_IMPACT_LMP"):
         return Path(os.environ["SPH_IMPACT_LMP"])
-    env_file = BUILD_ENV.read_text() if BUILD_ENV.is_file() else ""
-    found = re.search(r'^SPH_IMPACT_BUILT_LMP="([^"]*)"', env_file, re.M)
-    if not found or not found.group(1):
+    lmp = build_env_value("SPH_IMPACT_BUILT_LMP")
+    if not lmp:
         raise RuntimeError(f"no SPH_IMPACT_BUILT_LMP in {BUILD_ENV}: run scripts/setup.sh first")
-    return Path(found.group(1))
+    return Path(lmp)
 
 
 def run_machdyn(size: str, ranks: int, repeat: int, args, logdir: Path) -> RunResult:
@@ -408,14 +414,13 @@ def machine_info() -> dict[str, str]:
     commit = cmd("git", "rev-parse", "--short", "HEAD")
     if cmd("git", "status", "--porcelain", "--untracked-files=no"):
         commit += " (with uncommitted changes)"
-    env_file = (REPO / "build" / "sph-impact.env").read_text() if (REPO / "build").is_dir() else ""
-    version = re.search(r'SPH_IMPACT_BUILT_LAMMPS_VERSION="([^"]*)"', env_file)
+    version = build_env_value("SPH_IMPACT_BUILT_LAMMPS_VERSION")
     mpi = cmd("mpirun", "--version")
     return {
         "host": socket.gethostname(),
         "CPU": f"{cpu}, {os.cpu_count()} logical cores",
         "OS": platform.platform(),
-        "LAMMPS": version.group(1) if version else "?",
+        "LAMMPS": version or "?",
         "MPI": mpi.splitlines()[0] if mpi else "?",
         "commit": commit,
         "load average at start (1/5/15 min)":

@@ -20,6 +20,7 @@ import sys
 
 import pytest
 
+from analysis.matrix import speed_and_thickness
 from deckrun import REPO
 
 sys.path.insert(0, str(REPO / "tests" / "regression"))
@@ -34,20 +35,15 @@ RANKS = int(os.environ.get("SPH_IMPACT_REGRESSION_RANKS", "2"))
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-def speed_thickness(name: str) -> tuple[str, str]:
-    speed, thickness = name[1:].split("_t")
-    return speed, thickness
-
-
 @pytest.fixture(scope="module")
 def rerun(tmp_path_factory):
     """All the cases in one runner call (it skips none: the folder is new)."""
     out = tmp_path_factory.mktemp("regression")
-    speeds = sorted({speed_thickness(c)[0] for c in CASES}, key=float)
-    thicknesses = sorted({speed_thickness(c)[1] for c in CASES}, key=float)
+    speeds = sorted({speed_and_thickness(c)[0] for c in CASES})
+    thicknesses = sorted({speed_and_thickness(c)[1] for c in CASES})
     command = [sys.executable, str(RUNNER), "--resolution", "quick", "--ranks", str(RANKS),
-               "--out", str(out), "--analyse", "--speeds", ",".join(speeds),
-               "--thicknesses", ",".join(thicknesses)]
+               "--out", str(out), "--analyse", "--speeds", ",".join(f"{v:g}" for v in speeds),
+               "--thicknesses", ",".join(f"{t:g}" for t in thicknesses)]
     proc = subprocess.run(command, env=ENV, capture_output=True, text=True, timeout=6 * 3600)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return out / "quick", proc.stdout
