@@ -379,9 +379,10 @@ void FixSPHImpact::advance_state(double dt)
     Eigen::Matrix3d L = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&s[Column::L]);
     Eigen::Matrix3d L_continuity = L;
     // corrected velocity gradient L = LV M^-1 where M is invertible: for the stress rate with
-    // correction yes; for both density and stress of an intact particle that leaves out failed
-    // neighbours moving away (its plain sum would miss them and be biased, LV M^-1 is exact for
-    // linear fields over the neighbours it keeps)
+    // correction yes; for both density and stress of an intact particle with failed neighbours
+    // (LV and M leave them out, and LV M^-1 is exact for linear fields over the neighbours it
+    // keeps). Where M is singular (too few intact neighbours) the plain sum over all neighbours
+    // stands: unbiased, the particle then deforms with the debris around it
     const bool renormalise = damage && s[Column::EXCLUDED] > 0.0;
     if (corrected || renormalise) {
       Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> LV(&s[Column::LV]);

@@ -550,23 +550,17 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
   double xij[3], r2, r, hij, g[3];
   if (!pair_in_support(a.x, b.x, a.h, b.h, xij, r2, r, hij, g)) return false;
   const double vij[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
-  // a crack opening is not a stretch of the intact side: where a failed and an intact
-  // particle move apart, the pair is left out of the intact one's gradient (the failed one
-  // still expands freely); approaching pairs count for both, so nothing interpenetrates
-  // (the intact one's gradient is renormalised over the neighbours it keeps, in fix sph/impact)
+  // a crack is not a stretch of the intact side: a failed neighbour is left out of an intact
+  // particle's corrected gradient LV M^-1 (fix sph/impact renormalises it over the neighbours it
+  // keeps), whichever way the pair moves. The choice must not depend on the pair's motion: keeping
+  // the approaching failed neighbours and leaving out the receding ones compresses an intact
+  // particle embedded in debris step after step (a ratchet). The plain sum L keeps every neighbour,
+  // unbiased: it is the fallback where the kept neighbours cannot renormalise (M singular). The
+  // failed particle counts all its neighbours.
   t.wa = -b.m / a.rho;
   t.wb = -a.m / b.rho;
-  t.excluded_a = t.excluded_b = false;
-  if (a.failed != b.failed && vij[0] * xij[0] + vij[1] * xij[1] + vij[2] * xij[2] > 0.0) {
-    if (!a.failed) {
-      t.wa = 0.0;
-      t.excluded_a = true;
-    }
-    if (!b.failed) {
-      t.wb = 0.0;
-      t.excluded_b = true;
-    }
-  }
+  t.excluded_a = b.failed && !a.failed;
+  t.excluded_b = a.failed && !b.failed;
   // L_a += -(m_b/rho_a) v_ab (x) g,  L_b += -(m_a/rho_b) v_ab (x) g  (grad_b W_ba = -g)
   for (int p = 0; p < 3; p++)
     for (int q = 0; q < 3; q++) t.vg[3 * p + q] = vij[p] * g[q];
@@ -574,8 +568,8 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
     for (int p = 0; p < 3; p++)
       for (int q = 0; q < 3; q++) t.xg[3 * p + q] = xij[p] * g[q];
   // LV_a -= V_b v_ab (x) g, M_a -= V_b x_ab (x) g; LV_b, M_b with V_a (the same products)
-  t.Va = t.wb == 0.0 ? 0.0 : a.m / a.rho;
-  t.Vb = t.wa == 0.0 ? 0.0 : b.m / b.rho;
+  t.Va = t.excluded_b ? 0.0 : a.m / a.rho;
+  t.Vb = t.excluded_a ? 0.0 : b.m / b.rho;
   return true;
 }
 

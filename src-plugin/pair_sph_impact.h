@@ -109,7 +109,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   };
   struct GradientTerm {
     double wa, wb, Va, Vb;          // weights of v_ab (x) g in L_a, L_b; volumes for LV and M
-    bool excluded_a, excluded_b;    // the pair left out of a's / b's gradient (crack opening)
+    bool excluded_a, excluded_b;    // the pair left out of a's / b's LV and M (a failed neighbour)
     double vg[9], xg[9];            // v_ab (x) g and x_ab (x) g, row-major
   };
   // planes normal to x and y, at most two each: 4 single reflections, 4 products of two
