@@ -46,7 +46,7 @@ namespace Column {
     XSPH,                   // force pass sum: XSPH velocity correction, 3 values (m/s)
     L = XSPH + 3,           // gradient pass sum: velocity gradient dv_a/dx_b, 9 values row-major
     NEIGHBOURS = L + 9,     // gradient pass sum: number of neighbours within the kernel support
-    EXCLUDED = NEIGHBOURS + 1,    // gradient pass sum: neighbours left out (failed, moving away)
+    EXCLUDED = NEIGHBOURS + 1,    // gradient pass sum: failed neighbours left out of LV and M
     LV = EXCLUDED + 1,      // gradient pass sum: sum_j V_j (v_j - v_i) (x) grad W, 9 values
     M = LV + 9,             // gradient pass sum: sum_j V_j (x_j - x_i) (x) grad W, 9 values
     NCOLUMNS = M + 9

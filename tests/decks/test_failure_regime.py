@@ -1,5 +1,5 @@
 """The failure regime (issue 11): shock temperature, strength kept in the shocked state, a localised
-spall plane where the acoustic estimate puts it, and isolated particles.
+spall plane where the acoustic estimate puts it, intact particles in debris, and isolated particles.
 
 Independent references, computed here from published formulas, not from the code under test:
 - Rankine-Hugoniot jump conditions of Steinberg's 6061-T6 Hugoniot (Us = C + S1 up) for the state;
@@ -173,6 +173,91 @@ def test_spall_plane_one_flyer_thickness_in_front_of_the_rear_face(tmp_path):
     assert scab == pytest.approx(flyer, rel=0.2)
     # the scab flies off: its mean velocity is away from the target (negative z)
     assert final["vz"][in_target & (layer < scab)].mean() < -10.0
+
+
+EMBEDDED_DECK = """units si
+atom_style atomic
+atom_modify map array
+boundary s s s
+newton on
+lattice sc 1.0e-4
+region box block -8 8 -8 8 -8 8 units lattice
+create_box 2 box
+region block block -4.5 4.5 -4.5 4.5 -4.5 4.5 units lattice
+create_atoms 1 region block
+region centre sphere 0 0 0 0.1 units lattice
+set region centre type 2
+mass * $(2703*1.0e-12)
+group debris type 1
+group centre type 2
+pair_style sph/impact
+pair_coeff * * materials.sphimpact Strong Strong
+fix sph all sph/impact h0 1.2e-4
+fix damage debris sph/damage
+neighbor 0.5e-4 bin
+neigh_modify every 1 delay 0 check yes
+timestep 1e-9
+variable rate equal {rate}
+variable vx atom v_rate*x
+variable vy atom v_rate*y
+variable vz atom v_rate*z
+velocity all set v_vx v_vy v_vz
+fix hold all setforce 0 0 0
+compute rho_centre centre reduce max f_sph[1]
+thermo_style custom step time f_damage c_rho_centre
+thermo_modify format float %.10g
+thermo 20
+run 200
+unfix hold
+variable rx atom normal(0,50,4711)
+variable ry atom normal(0,50,4712)
+variable rz atom normal(0,50,4713)
+velocity all set v_rx v_ry v_rz
+velocity centre set 0 0 0
+thermo 100
+run 500
+write_dump all custom final.dump id type x y z f_sph[1] f_damage[2] modify sort id
+"""
+
+
+def test_intact_particle_in_debris_deforms_with_it(tmp_path):
+    """One intact particle (outside the damage fix's group) in a 9^3 block that fails by spall.
+
+    1. Uniform expansion, velocities held (v = rate x0): the block's density is rho0 / (1 + rate
+       t)^3 exactly (continuity of a homogeneous deformation). Once all its neighbours have failed
+       the intact particle must still follow it: it may not freeze because its failed neighbours
+       are left out of its gradient.
+    2. Then random, zero-mean velocities (50 m/s rms, a fixed seed), forces on: no mean
+       compression or expansion, so the intact particle stays at the density of the debris around
+       it. A rule that counts failed neighbours by the direction they move in (approaching ones
+       only) compresses it step after step, whatever the debris does (a ratchet)."""
+    from scipy.spatial import cKDTree
+    rate = 1.0e5
+    (tmp_path / "materials.sphimpact").write_text(MATERIALS)
+    result = run_ok(EMBEDDED_DECK.format(rate=rate), tmp_path)
+    expansion = result.thermo[0]
+    assert expansion.last("f_damage") == 728, "the whole block must fail by spall"
+    time = np.asarray(expansion["Time"])
+    failed_all = np.asarray(expansion["f_damage"]) == 728
+    analytic = RHO0 / (1.0 + rate * time) ** 3
+    rho_centre = np.asarray(expansion["c_rho_centre"])
+    # after the last neighbour failed: the density change stays within 5 % of the analytic one
+    # (the plain SPH sum on this lattice is itself 2 % off for a linear field)
+    late = failed_all & (time > 2 * time[failed_all].min())
+    assert late.sum() >= 3
+    change = RHO0 - rho_centre[late]
+    assert change == pytest.approx(RHO0 - analytic[late], rel=0.05)
+
+    final = next(iter_dump(tmp_path / "final.dump"))
+    X = np.c_[final["x"], final["y"], final["z"]]
+    centre = np.flatnonzero(final["type"] == 2)[0]
+    assert final["f_damage[2]"][centre] == 0
+    near = cKDTree(X).query_ball_point(X[centre], 2 * 1.2e-4)
+    near = [k for k in near if k != centre]
+    assert len(near) >= 20
+    rho_debris = final["f_sph[1]"][near].mean()
+    print(f"intact particle {final['f_sph[1]'][centre]:.1f} kg/m^3, debris around it {rho_debris:.1f}")
+    assert final["f_sph[1]"][centre] == pytest.approx(rho_debris, rel=0.03)
 
 
 LONE_DECK = """units si
