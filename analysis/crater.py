@@ -1,4 +1,5 @@
-"""Crater of the target plate: front crater diameter (ridge to ridge), rear bulge, perforation.
+"""Crater of the target plate: front crater diameter (ridge to ridge) and depth, perforation, rear
+crater (the lip around the exit hole) or rear bulge.
 
 Measured on the target particles T of the analysed frame: the target body (class 0 of compute
 sph/ejecta) of plate material (type 1) by default (`material="plate"`; `"body"` keeps the
@@ -28,8 +29,9 @@ Front crater diameter (the study's "distance between the ridges on the front sid
 
     D = 2 r_ridge of z_top,
 
-with ridge height h_ridge = z_top(r_ridge ring) - z_front and depth d = z_front - z_top(r_{k_b})
-(infinite through a hole). A crater is found when d >= dx/2; otherwise D is NaN.
+with ridge height h_ridge = z_top(r_ridge ring) - z_front and profile depth
+d_p = z_front - z_top(r_{k_b}) (infinite through a hole). A crater is found when d_p >= dx/2;
+otherwise D is NaN. d_p only decides that; the crater depth is the one below.
 
 Cross-sections (like the study's Fig. 5): the particles of T in the slab |y - y_c| < s
 (s = dx by default) give z_top over |x - x_c| separately for x >= x_c and x <= x_c (bins of
@@ -44,9 +46,61 @@ whole plate). Perforated when r_min > dx, i.e. the open channel around the axis,
 2 r_min - dx wide (particles of diameter dx), is wider than one spacing; hole diameter
 D_hole = 2 r_min - dx (0 when not perforated). Without a known impact speed B = T.
 
+Front crater depth (what the Cour-Palais crater-depth equation P_inf predicts: the penetration
+into a semi-infinite target, from the original surface to the crater floor), measured on the
+plate body B (above: no fast debris, no front ejecta, no projectile material). The floor profile
+is the front profile of B with the median instead of the mean over the non-empty cells of a ring,
+
+    z_fl(r_k) = median over the non-empty cells (k, s) of max z of B in the cell,
+
+and the floor is its deepest ring among the rings with at least 3 non-empty cells
+(FLOOR_MIN_CELLS):
+
+    z_floor = min_k z_fl(r_k),       crater depth d = z_front - z_floor      (crater_depth_mm)
+
+Why this estimator: the highest particle of a cell is the surface there, as for z_top; the median
+over the sectors makes a ring's floor height independent of particles left loose above the
+floor in fewer than half of its cells (a mean moves by their height / the cells); the 3-cell minimum leaves out ring 0, which
+on the lattice is one column (one cell), so that a single stray or missing particle on the axis
+cannot set the depth; and the deepest ring, not ring 0, finds the floor wherever it is deepest.
+Fast debris leaving the floor is not in B at all (body_speed). Leaving ring 0 out costs about
+0.75 w^2 / rho on a floor of radius of curvature rho (ring 1's median lies between its columns at
+r = w and sqrt(2) w): 0.01 mm for w = 0.125 mm, rho = 1.2 mm. Both z_front and z_floor are
+particle centres.
+The depth is only defined for an unperforated plate; otherwise it is NaN and
+`crater_depth_status` (depth_status) says why:
+
+    measured       d >= dx/2
+    perforated     the plate is perforated (above): there is no floor
+    too_shallow    d < dx/2: no crater the lattice can resolve (a flat plate gives d = 0)
+    no_floor       no ring of r <= r_max has 3 non-empty cells of B
+
+In `CraterResult.summary()` (the JSON answers) every value that is not defined here (depth, rear
+crater diameter, lip height, bulge diameter) is None, JSON null, never NaN or inf.
+
+Rear crater (perforated plates): the rear profile of B, z_bot^B(r_k) (lowest particle per cell,
+mean over the ring), mirrored: find_ridge of -z_bot^B takes the open hole (empty rings) as the
+bottom and the lowest z_bot^B beyond it, the lip around the exit hole, as the ridge (refined as
+above). Lip height h_lip = z_rear - z_bot^B(ridge ring); rear crater diameter
+
+    D_rear = 2 r_ridge(-z_bot^B)     when perforated and h_lip >= dx/2      (else NaN)
+
+B, not T: the debris cloud behind the hole, still linked to the plate, would be the lowest
+"surface" and be taken for the lip.
+
 Rear damage: bulge height h_b = z_rear - min_k z_bot(r_k) (> 0: the rear surface moved
-backwards, -z); bulge radius r_b = the radius of the outermost ring of the run of consecutive
-rings, from the innermost defined ring outwards, whose z_bot < z_rear - dx/2 (0 if none).
+backwards, -z); bulge radius r_b = the radius of the outermost ring k_e of the run of
+consecutive rings, from the innermost defined ring outwards, whose z_bot < z_rear - dx/2 (0 if
+none). Bulge diameter (unperforated plates; NaN when perforated) D_b = 2 r_e, with the edge
+r_e where z_bot crosses z_rear - dx/2, interpolated linearly between rings k_e and k_e + 1:
+
+    r_e = r_{k_e} + w (z_rear - dx/2 - z_bot(r_{k_e})) / (z_bot(r_{k_e + 1}) - z_bot(r_{k_e}))
+
+(r_e = r_{k_e} when ring k_e + 1 is undefined or beyond r_max; D_b = 0 without a run). Like all
+ring profiles of cell extremes, z_bot at ring k is set by the particles at the inner side of the
+ring's cells on a bulge, so the edge comes out up to about w/2 too far out (measured on a smooth
+synthetic bulge: +0.3 to +0.4 w in r_e; without the interpolation, 2 r_b scatters by +-0.65 w
+about the true diameter).
 """
 from __future__ import annotations
 
@@ -61,11 +115,13 @@ from analysis.case import AnalysisError, Case
 
 @dataclass
 class Profile:
-    """A height profile: bin radii r (m), heights z (NaN: no particle), particles per bin."""
+    """A height profile: bin radii r (m), heights z (NaN: no particle), particles per bin, and
+    (ring profiles only) the number of non-empty sector cells per ring."""
 
     r: np.ndarray
     z: np.ndarray
     count: np.ndarray
+    cells: np.ndarray | None = None
 
 
 @dataclass
@@ -89,7 +145,12 @@ class CraterResult:
     ridge: Ridge
     found: bool
     diameter: float                 # D = 2 r_ridge (m), NaN if no crater
-    depth: float                    # z_front - bottom (m), inf through a hole
+    profile_depth: float            # z_front - z_top(r_kb) (m), inf through a hole: decides found
+    depth: float                    # front crater depth z_front - z_floor (m), NaN unless measured
+    depth_status: str               # DEPTH_MEASURED, DEPTH_PERFORATED, ... (why depth is NaN)
+    floor: Profile = field(repr=False)   # floor profile: median of the body's cell maxima
+    floor_z: float                  # z_floor (m), NaN when there is no floor ring
+    floor_radius: float             # r_k of the floor ring (m)
     ridge_height: float             # z_ridge - z_front (m)
     diameter_x: float
     diameter_y: float
@@ -98,6 +159,11 @@ class CraterResult:
     hole_diameter: float
     bulge_height: float
     bulge_radius: float
+    bulge_diameter: float           # 2 r_edge of the bulge (m), NaN when perforated
+    rear_body: Profile = field(repr=False)   # rear profile z_bot of the plate body B
+    rear_ridge: Ridge               # ridge of -z_bot(B): the lip around the exit hole
+    rear_lip_height: float          # z_rear - z_bot(B) at the rear ridge (m), NaN unless perforated
+    rear_crater_diameter: float     # 2 r of the rear ridge (m), NaN unless perforated with a lip
     section_x: tuple[Profile, Profile] = field(repr=False)   # (+x half, -x half)
     section_y: tuple[Profile, Profile] = field(repr=False)
     material: str = "plate"
@@ -114,18 +180,37 @@ class CraterResult:
                 "crater_diameter_mm": self.diameter * mm,
                 "crater_diameter_x_mm": self.diameter_x * mm,
                 "crater_diameter_y_mm": self.diameter_y * mm,
-                "crater_depth_mm": self.depth * mm,
+                "crater_depth_mm": _defined(self.depth * mm),
+                "crater_depth_status": self.depth_status,
                 "ridge_height_mm": self.ridge_height * mm,
                 "ridge_at_search_limit": self.ridge_at_limit,
                 "perforated": self.perforated,
                 "hole_diameter_mm": self.hole_diameter * mm,
+                "rear_crater_diameter_mm": _defined(self.rear_crater_diameter * mm),
+                "rear_lip_height_mm": _defined(self.rear_lip_height * mm),
                 "rear_bulge_height_mm": self.bulge_height * mm,
-                "rear_bulge_radius_mm": self.bulge_radius * mm}
+                "rear_bulge_radius_mm": self.bulge_radius * mm,
+                "rear_bulge_diameter_mm": _defined(self.bulge_diameter * mm)}
+
+
+def _defined(value: float) -> float | None:
+    """None (JSON null, an empty table cell) for a value that is not defined (NaN or inf)."""
+    return float(value) if math.isfinite(value) else None
+
+
+DEPTH_MEASURED = "measured"
+DEPTH_PERFORATED = "perforated"          # no floor: the plate is open along the axis
+DEPTH_TOO_SHALLOW = "too_shallow"        # the floor is less than dx/2 below z_front
+DEPTH_NO_FLOOR = "no_floor"              # no ring has FLOOR_MIN_CELLS cells of the plate body
+FLOOR_MIN_CELLS = 3                      # a single cell (a stray particle) never sets the floor
 
 
 def radial_profile(x, y, z, axis, width: float, r_max: float, sectors: int = 16,
-                   upper: bool = True) -> Profile:
-    """Azimuthally averaged highest (upper) or lowest z per ring (see the module docstring)."""
+                   upper: bool = True, average: str = "mean") -> Profile:
+    """Highest (upper) or lowest z per sector cell, averaged over the non-empty cells of each ring
+    with the mean (z_top, z_bot) or the median (the floor profile); module docstring."""
+    if average not in ("mean", "median"):
+        raise ValueError(f"average must be 'mean' or 'median', not {average!r}")
     nring = int(math.floor(r_max / width + 1e-9)) + 1
     u, v = np.asarray(x) - axis[0], np.asarray(y) - axis[1]
     r = np.hypot(u, v)
@@ -146,10 +231,15 @@ def radial_profile(x, y, z, axis, width: float, r_max: float, sectors: int = 16,
     value = value.reshape(nring, sectors)
     filled = count > 0
     ncells = filled.sum(axis=1)
-    total = np.where(filled, value, 0.0).sum(axis=1)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        mean = np.where(ncells > 0, total / np.maximum(ncells, 1), np.nan)
-    return Profile(np.arange(nring) * width, mean, count.sum(axis=1))
+    if average == "mean":
+        total = np.where(filled, value, 0.0).sum(axis=1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            height = np.where(ncells > 0, total / np.maximum(ncells, 1), np.nan)
+    else:
+        height = np.full(nring, np.nan)
+        for k in np.flatnonzero(ncells):
+            height[k] = np.median(value[k][filled[k]])
+    return Profile(np.arange(nring) * width, height, count.sum(axis=1), ncells)
 
 
 def half_profile(u, z, width: float, u_max: float, upper: bool = True) -> Profile:
@@ -193,6 +283,66 @@ def find_ridge(profile: Profile, dx: float) -> Ridge:
     return Ridge(True, radius, top, float(profile.r[kb]), float(z[kb]))
 
 
+def crater_floor(floor: Profile, min_cells: int = FLOOR_MIN_CELLS) -> tuple[float, float]:
+    """(z_floor, radius of its ring): the lowest ring of the floor profile among the rings with at
+    least min_cells non-empty sector cells; (NaN, NaN) when no ring has that many."""
+    usable = (floor.cells >= min_cells) & np.isfinite(floor.z)
+    if not usable.any():
+        return math.nan, math.nan
+    k = np.flatnonzero(usable)[int(np.argmin(floor.z[usable]))]
+    return float(floor.z[k]), float(floor.r[k])
+
+
+def front_crater_depth(z_floor: float, z_front: float, dx: float,
+                       perforated: bool) -> tuple[float, str]:
+    """(depth z_front - z_floor, status); the depth is NaN unless the status is DEPTH_MEASURED."""
+    if perforated:
+        return math.nan, DEPTH_PERFORATED
+    if not math.isfinite(z_floor):
+        return math.nan, DEPTH_NO_FLOOR
+    depth = z_front - z_floor
+    if depth < 0.5 * dx:
+        return math.nan, DEPTH_TOO_SHALLOW
+    return depth, DEPTH_MEASURED
+
+
+def bulge_run_end(rear: Profile, z_rear: float, dx: float) -> int:
+    """Index of the outermost ring of the run of consecutive rings, from the innermost defined
+    ring outwards, whose z_bot < z_rear - dx/2; -1 when there is no such run."""
+    end = -1
+    defined = np.flatnonzero(np.isfinite(rear.z))
+    if len(defined):
+        for k in range(defined[0], len(rear.z)):
+            if not (rear.z[k] < z_rear - 0.5 * dx):
+                break
+            end = k
+    return end
+
+
+def bulge_edge_radius(rear: Profile, z_rear: float, dx: float) -> float:
+    """Radius where z_bot crosses z_rear - dx/2 at the outer end of the bulge run: linear
+    interpolation between its last ring k and ring k + 1 (r_k when ring k + 1 is undefined or
+    beyond r_max); 0 when there is no run."""
+    k = bulge_run_end(rear, z_rear, dx)
+    if k < 0:
+        return 0.0
+    radius = float(rear.r[k])
+    if k + 1 < len(rear.z) and np.isfinite(rear.z[k + 1]):
+        level = z_rear - 0.5 * dx
+        width = float(rear.r[1] - rear.r[0])
+        radius += width * float((level - rear.z[k]) / (rear.z[k + 1] - rear.z[k]))
+    return radius
+
+
+def rear_ridge(rear: Profile, dx: float) -> Ridge:
+    """Ridge of the rear side: find_ridge of the mirrored profile -z_bot, so that the lowest z_bot
+    beyond the hole (the lip around the exit hole) is the ridge. Returned in z: height = z_bot of
+    the ridge ring, bottom = -z_bot mirrored back (+inf through the hole)."""
+    mirrored = find_ridge(Profile(rear.r, -rear.z, rear.count), dx)
+    return Ridge(mirrored.found, mirrored.radius, -mirrored.height, mirrored.bottom_radius,
+                 -mirrored.bottom)
+
+
 def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 16,
                    slab: float | None = None, r_max: float | None = None,
                    material: str = "plate", body_speed: float = 0.25) -> CraterResult:
@@ -216,8 +366,8 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     front = radial_profile(x, y, z, g.axis, w, r_max, sectors, upper=True)
     rear = radial_profile(x, y, z, g.axis, w, r_max, sectors, upper=False)
     ridge = find_ridge(front, dx)
-    depth = g.z_front - ridge.bottom if ridge.found else math.nan
-    found = ridge.found and depth >= 0.5 * dx
+    profile_depth = g.z_front - ridge.bottom if ridge.found else math.nan
+    found = ridge.found and profile_depth >= 0.5 * dx
     diameter = 2 * ridge.radius if found else math.nan
     sections = []
     for u, v in ((x - g.axis[0], y - g.axis[1]), (y - g.axis[1], x - g.axis[0])):
@@ -238,19 +388,30 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     r_min = float(r[body].min()) if body.any() else math.inf
     perforated = r_min > dx
     hole = 2 * r_min - dx if perforated and math.isfinite(r_min) else 0.0
+    xb, yb, zb = x[body], y[body], z[body]
+    floor = radial_profile(xb, yb, zb, g.axis, w, r_max, sectors, upper=True, average="median")
+    floor_z, floor_radius = crater_floor(floor)
+    depth, depth_status = front_crater_depth(floor_z, g.z_front, dx, perforated)
+    rear_body = radial_profile(xb, yb, zb, g.axis, w, r_max, sectors, upper=False)
+    lip = rear_ridge(rear_body, dx)
+    lip_height = g.z_rear - lip.height if perforated and lip.found else math.nan
+    rear_diameter = 2 * lip.radius if lip_height >= 0.5 * dx else math.nan
     lowest = np.nanmin(rear.z) if np.isfinite(rear.z).any() else math.nan
     bulge_height = g.z_rear - lowest
-    bulge_radius = 0.0
-    defined = np.flatnonzero(np.isfinite(rear.z))
-    if len(defined):
-        for k in range(defined[0], len(rear.z)):
-            if not (rear.z[k] < g.z_rear - 0.5 * dx):
-                break
-            bulge_radius = float(rear.r[k])
-    return CraterResult(dx, g.z_front, g.z_rear, w, sectors, front, rear, ridge, found, diameter,
-                        depth, (ridge.height - g.z_front) if ridge.found else math.nan,
-                        cross[0], cross[1], perforated, r_min, hole, float(bulge_height),
-                        bulge_radius, sections[0], sections[1], material, float(r_max))
+    run_end = bulge_run_end(rear, g.z_rear, dx)
+    bulge_radius = float(rear.r[run_end]) if run_end >= 0 else 0.0
+    bulge_diameter = math.nan if perforated else 2 * bulge_edge_radius(rear, g.z_rear, dx)
+    return CraterResult(
+        dx=dx, z_front=g.z_front, z_rear=g.z_rear, ring_width=w, sectors=sectors, front=front,
+        rear=rear, ridge=ridge, found=found, diameter=diameter, profile_depth=profile_depth,
+        depth=depth, depth_status=depth_status, floor=floor, floor_z=floor_z,
+        floor_radius=floor_radius,
+        ridge_height=(ridge.height - g.z_front) if ridge.found else math.nan,
+        diameter_x=cross[0], diameter_y=cross[1], perforated=perforated, r_min=r_min,
+        hole_diameter=hole, bulge_height=float(bulge_height), bulge_radius=bulge_radius,
+        bulge_diameter=bulge_diameter, rear_body=rear_body, rear_ridge=lip,
+        rear_lip_height=lip_height, rear_crater_diameter=rear_diameter,
+        section_x=sections[0], section_y=sections[1], material=material, r_max=float(r_max))
 
 
 def plot_crater(case: Case, result: CraterResult, path: str | Path, slab: float | None = None) -> Path:

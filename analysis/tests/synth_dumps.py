@@ -88,14 +88,36 @@ def write_log(path: Path, step: int, values: dict[str, float], dx: float = DX,
     return path
 
 
+def rim_layers(ridge_radius: float, height: float, width: float, z_surface: float, side: int,
+               half: int = 30, dx: float = DX, inner_radius: float = 0.0):
+    """Lattice layers beyond a plate surface z_surface (side +1: above it, -1: below it) up to the
+    triangular height H (1 - |r - R_ridge| / W), highest at r = R_ridge; columns r < inner_radius
+    left out. Returns x, y, z."""
+    i = np.arange(-half, half + 1) * dx
+    gx, gy = np.meshgrid(i, i, indexing="ij")
+    gx, gy = gx.ravel(), gy.ravel()
+    r = np.hypot(gx, gy)
+    h = height * np.clip(1 - np.abs(r - ridge_radius) / width, 0, None)
+    h[r < inner_radius] = 0.0
+    rx, ry, rz = [], [], []
+    for m in range(1, int(height / dx + 1e-9) + 1):
+        pick = h >= m * dx - 1e-12
+        rx.append(gx[pick]), ry.append(gy[pick])
+        rz.append(np.full(pick.sum(), z_surface + side * m * dx))
+    return np.concatenate(rx), np.concatenate(ry), np.concatenate(rz)
+
+
 def crater_plate(ridge_radius: float, bowl_radius: float = 1.0e-3, bowl_depth: float = 0.45e-3,
                  rim_height: float = 0.5e-3, rim_width: float = 0.3e-3, half: int = 30,
                  layers: int = 10, dx: float = DX, hole_radius: float = 0.0,
-                 blind: bool = False) -> dict:
+                 blind: bool = False, rear_ridge_radius: float | None = None,
+                 rear_rim_height: float = 0.3e-3, rear_rim_width: float = 0.3e-3) -> dict:
     """Target with a machined crater: a paraboloid bowl z > z_f - d (1 - r^2/R_b^2) removed,
     a rim of lattice layers above the front surface z_f = -dx up to the triangular height
     H (1 - |r - R_ridge| / W) (highest at r = R_ridge), and optionally a cylindrical hole
-    r < hole_radius through all layers (blind: all but the last layer)."""
+    r < hole_radius through all layers (blind: all but the last layer) and a rear lip of layers
+    below z_rear = -layers dx, triangular of height rear_rim_height, highest at r =
+    rear_ridge_radius (outside the hole)."""
     x, y, z = lattice_plate(half, layers, dx)
     z_front, z_rear = -dx, -layers * dx
     r = np.hypot(x, y)
@@ -105,16 +127,36 @@ def crater_plate(ridge_radius: float, bowl_radius: float = 1.0e-3, bowl_depth: f
         if blind:
             hole &= z > z_rear + 0.5 * dx
         keep &= ~hole
-    x, y, z = x[keep], y[keep], z[keep]
-    i = np.arange(-half, half + 1) * dx
-    gx, gy = np.meshgrid(i, i, indexing="ij")
-    gx, gy = gx.ravel(), gy.ravel()
-    height = rim_height * np.clip(1 - np.abs(np.hypot(gx, gy) - ridge_radius) / rim_width, 0, None)
-    rx, ry, rz = [], [], []
-    for m in range(1, int(rim_height / dx + 1e-9) + 1):
-        pick = height >= m * dx - 1e-12
-        rx.append(gx[pick]), ry.append(gy[pick]), rz.append(np.full(pick.sum(), z_front + m * dx))
-    x = np.concatenate([x] + rx)
-    y = np.concatenate([y] + ry)
-    z = np.concatenate([z] + rz)
+    groups = [(x[keep], y[keep], z[keep]),
+              rim_layers(ridge_radius, rim_height, rim_width, z_front, +1, half, dx)]
+    if rear_ridge_radius is not None:
+        groups.append(rim_layers(rear_ridge_radius, rear_rim_height, rear_rim_width, z_rear, -1,
+                                 half, dx, inner_radius=hole_radius))
+    x, y, z = (np.concatenate([g[k] for g in groups]) for k in range(3))
     return particles(x, y, z)
+
+
+def spherical_cap_plate(depth: float, radius: float, half: int = 30, layers: int = 20,
+                        dx: float = DX) -> dict:
+    """Lattice plate (front z_f = -dx) with a spherical-cap crater of the given depth below z_f
+    and radius at z_f cut out of it: the lattice sites strictly inside the sphere of radius
+    rho = (radius^2 + depth^2) / (2 depth) centred on the axis at z_f - depth + rho are removed.
+    Its floor is the lattice site on the axis at the first layer at or below z_f - depth."""
+    x, y, z = lattice_plate(half, layers, dx)
+    z_front = -dx
+    rho = (radius ** 2 + depth ** 2) / (2 * depth)
+    centre = z_front - depth + rho
+    inside = x ** 2 + y ** 2 + (z - centre) ** 2 < rho ** 2 * (1 - 1e-9)
+    keep = ~inside
+    return particles(x[keep], y[keep], z[keep])
+
+
+def dished_plate(height: float, radius: float, half: int = 30, layers: int = 10,
+                 dx: float = DX) -> dict:
+    """Lattice plate whose columns are pushed back (-z) by the smooth paraboloid
+    u(r) = height (1 - r^2/radius^2) for r < radius (0 beyond): a rear bulge (and a front dent)
+    whose rear surface is dx/2 behind z_rear at r = radius sqrt(1 - dx / (2 height))."""
+    x, y, z = lattice_plate(half, layers, dx)
+    r = np.hypot(x, y)
+    u = height * np.clip(1 - r ** 2 / radius ** 2, 0, None)
+    return particles(x, y, z - u)

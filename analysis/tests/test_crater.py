@@ -50,7 +50,10 @@ def test_perforated_plate_and_hole_diameter(tmp_path):
     result = measure_crater(case)
     assert result.perforated
     assert abs(result.hole_diameter - 2 * hole) <= DX
-    assert math.isinf(result.depth)
+    # no floor through a hole: the depth is not defined (status perforated), while the ridge
+    # search still takes the hole as the deepest place
+    assert math.isnan(result.depth) and result.depth_status == "perforated"
+    assert math.isinf(result.profile_depth)
     assert abs(result.diameter - 2.6e-3) <= DX
 
 
