@@ -45,6 +45,11 @@ def test_matrix_table_and_plots(tmp_path):
     for name, (ridge, n) in CASES.items():
         row = by_name[name]
         assert abs(float(row["crater_diameter_mm"]) - 2e3 * ridge) <= 1e3 * DX
+        # bowl 0.3 mm deep on the axis: the floor is the first layer at or below it (0.3 mm)
+        assert row["crater_depth_status"] == "measured"
+        assert float(row["crater_depth_mm"]) == pytest.approx(0.3, abs=1e-6)
+        assert row["rear_crater_diameter_mm"] == ""                  # not perforated: empty cell
+        assert float(row["rear_bulge_diameter_mm"]) == 0.0
         assert float(row["front_ejecta_mass_mg"]) == pytest.approx(n * M1 * 1e6)
         assert float(row["rear_ejecta_mass_mg"]) == pytest.approx(2 * M1 * 1e6)
         assert float(row["log_check_max_rel_diff"]) < 1e-9
@@ -55,6 +60,10 @@ def test_matrix_table_and_plots(tmp_path):
     assert float(by_name["other"]["thickness_mm"]) == pytest.approx(0.5)   # 5 layers of 0.1 mm
     markdown = (out / "matrix.md").read_text()
     assert markdown.count("\n| v") == 3 and "crater_diameter_mm" in markdown
+    header = markdown.splitlines()[2]
+    for column in ("crater_depth_mm", "crater_depth_status", "rear_crater_diameter_mm",
+                   "rear_bulge_diameter_mm"):
+        assert f" {column} " in header, column
     for name in ("crater_diameter.png", "ejecta_mass.png", "front_scar.png",
                  "cases/v5_t1_crater.png", "cases/v5_t1_scars.png", "cases/v5_t1_cloud.png"):
         assert (out / name).stat().st_size > 1000, name
