@@ -90,8 +90,10 @@ B, not T: the debris cloud behind the hole, still linked to the plate, would be 
 
 Rear damage: bulge height h_b = z_rear - min_k z_bot(r_k) (> 0: the rear surface moved
 backwards, -z); bulge radius r_b = the radius of the outermost ring k_e of the run of
-consecutive rings, from the innermost defined ring outwards, whose z_bot < z_rear - dx/2 (0 if
-none). Bulge diameter (unperforated plates; NaN when perforated) D_b = 2 r_e, with the edge
+consecutive rings whose z_bot < z_rear - dx/2 that holds the lowest ring of z_bot (0 if that
+ring is not dx/2 behind z_rear). The run is taken around the lowest ring, not from the axis
+outwards, because a plug or spall pushed out of the centre leaves the centre of the rear side
+raised inside the bulge (the 1 km/s, 1 mm quick case). Bulge diameter (unperforated plates; NaN when perforated) D_b = 2 r_e, with the edge
 r_e where z_bot crosses z_rear - dx/2, interpolated linearly between rings k_e and k_e + 1:
 
     r_e = r_{k_e} + w (z_rear - dx/2 - z_bot(r_{k_e})) / (z_bot(r_{k_e + 1}) - z_bot(r_{k_e}))
@@ -307,16 +309,17 @@ def front_crater_depth(z_floor: float, z_front: float, dx: float,
 
 
 def bulge_run_end(rear: Profile, z_rear: float, dx: float) -> int:
-    """Index of the outermost ring of the run of consecutive rings, from the innermost defined
-    ring outwards, whose z_bot < z_rear - dx/2; -1 when there is no such run."""
-    end = -1
-    defined = np.flatnonzero(np.isfinite(rear.z))
-    if len(defined):
-        for k in range(defined[0], len(rear.z)):
-            if not (rear.z[k] < z_rear - 0.5 * dx):
-                break
-            end = k
-    return end
+    """Index of the outermost ring of the bulge: of the run of consecutive rings whose
+    z_bot < z_rear - dx/2 that holds the lowest ring of z_bot; -1 when that ring is not below
+    z_rear - dx/2 (no bulge)."""
+    if not np.isfinite(rear.z).any():
+        return -1
+    k = int(np.nanargmin(rear.z))
+    if not rear.z[k] < z_rear - 0.5 * dx:
+        return -1
+    while k + 1 < len(rear.z) and rear.z[k + 1] < z_rear - 0.5 * dx:
+        k += 1
+    return k
 
 
 def bulge_edge_radius(rear: Profile, z_rear: float, dx: float) -> float:

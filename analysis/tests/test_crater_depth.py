@@ -154,6 +154,24 @@ def test_rear_bulge_diameter(tmp_path, height, radius):
     assert result.bulge_height == pytest.approx(height, abs=0.01 * DX)   # the axis column
 
 
+def test_rear_bulge_around_a_raised_centre(tmp_path):
+    # the bulge of test_rear_bulge_diameter with its 4 rearmost particles of every column within
+    # 0.35 mm of the axis gone (a plug or spall pushed out): the centre of the rear side is then
+    # behind z_rear by less than dx/2 (u(0) = 3 dx); the bulge around it is the same
+    height, radius = 0.3e-3, 1.5e-3
+    plate = dished_plate(height, radius)
+    x, y, z = plate["x"], plate["y"], plate["z"]
+    r = np.hypot(x, y)
+    u = height * np.clip(1 - r ** 2 / radius ** 2, 0, None)
+    pit = (r < 0.35e-3) & (z - (-10 * DX - u) < 3.5 * DX)
+    keep = ~pit
+    result = measure_crater(_case(tmp_path, particles(x[keep], y[keep], z[keep])))
+    assert not result.perforated
+    expected = 2 * radius * math.sqrt(1 - DX / (2 * height))
+    assert abs(result.bulge_diameter - expected) <= DX
+    assert abs(2 * result.bulge_radius - expected) <= DX + 1e-12
+
+
 def test_flat_plate_has_no_rear_bulge(tmp_path):
     result = measure_crater(_case(tmp_path, crater_plate(1.3e-3, bowl_depth=0.0)))
     assert result.bulge_diameter == 0.0 and result.summary()["rear_bulge_diameter_mm"] == 0.0
