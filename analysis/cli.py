@@ -1,6 +1,6 @@
 """Command line of the post-processing: `python3 -m analysis <subcommand> ...`.
 
-    crater   front crater diameter (ridge to ridge), cross-sections, perforation, rear bulge
+    crater   front crater diameter (ridge to ridge) and depth, perforation, rear crater or bulge
     ejecta   front / rear ejecta mass from the dump, cross-checked with the log's compute output
     witness  ejecta landing on witness plates, fragments, scars, the largest scar per plate
     cloud    debris-cloud velocities and a side view coloured by speed
@@ -84,8 +84,9 @@ def _crater_options(parser):
                    help="target particles: plate material of the target body (default) or the "
                    "whole target body")
     g.add_argument("--body-speed", type=float, default=0.25,
-                   help="for the perforation test, target particles faster than this fraction of "
-                   "the impact speed are debris, not plate (0.25)")
+                   help="for the perforation test, the crater depth and the rear crater, target "
+                   "particles faster than this fraction of the impact speed are debris, not plate "
+                   "(0.25)")
 
 
 def _witness_options(parser):
@@ -116,9 +117,11 @@ def build_parser() -> argparse.ArgumentParser:
                                      epilog="Definitions: doc/analysis.md")
     sub = parser.add_subparsers(dest="command", metavar="SUBCOMMAND")
     sub.required = True
-    p = sub.add_parser("crater", help="front crater diameter, perforation, rear bulge",
+    p = sub.add_parser("crater", help="front crater diameter and depth, perforation, rear crater "
+                       "or bulge",
                        description="Front crater diameter (ridge to ridge, azimuthal profile and "
-                       "x-z / y-z sections), perforation and hole, rear bulge; PNG of the section.")
+                       "x-z / y-z sections) and depth (with its status), perforation and hole, "
+                       "rear crater (exit lip) or rear bulge; PNG of the section.")
     _common(p)
     _crater_options(p)
     p = sub.add_parser("ejecta", help="front and rear ejecta mass, cross-checked with the log",

@@ -352,7 +352,7 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     """Front crater, cross-sections, perforation and rear bulge of the case's analysed frame.
 
     body_speed: particles of the target faster than body_speed x the impact speed are not part of
-    the plate for the perforation test (module docstring)."""
+    the plate body B (perforation, crater depth, rear crater; module docstring)."""
     g = case.geometry
     dx = g.dx
     w = ring_width or dx
