@@ -465,6 +465,12 @@ def plot_crater(case: Case, result: CraterResult, path: str | Path, slab: float 
     bottom.axhline(g.z_rear * mm, color="0.7", lw=0.6, ls="--")
     if result.found:
         bottom.axvline(result.diameter / 2 * mm, color="tab:green", ls=":", label="ridge")
+    if result.depth_status == DEPTH_MEASURED:
+        bottom.axhline(result.floor_z * mm, color="tab:purple", lw=0.8, ls="-.",
+                       label=f"crater floor (depth {result.depth * mm:.2f} mm)")
+    if math.isfinite(result.rear_crater_diameter):
+        bottom.axvline(result.rear_crater_diameter / 2 * mm, color="tab:orange", ls=":",
+                       label=f"rear lip (rear crater {result.rear_crater_diameter * mm:.2f} mm)")
     bottom.set_xlabel("r (mm)")
     bottom.set_ylabel("z (mm)")
     bottom.legend(fontsize=7)

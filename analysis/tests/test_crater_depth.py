@@ -8,7 +8,7 @@ import pytest
 
 from analysis.case import load_case
 from analysis.crater import (DEPTH_MEASURED, DEPTH_PERFORATED, DEPTH_TOO_SHALLOW,
-                             measure_crater)
+                             measure_crater, plot_crater)
 from analysis.table import to_json
 from synth_dumps import (DX, crater_plate, dished_plate, first_frame, join, particles,
                          spherical_cap_plate, write_dump)
@@ -129,6 +129,14 @@ def test_rear_crater_diameter_of_a_perforated_plate(tmp_path, lip_radius):
     ring_only = _case(tmp_path, join(plate, _fast_ring_behind_the_hole()), name="dump.ring")
     fooled = measure_crater(ring_only, body_speed=10.0)
     assert fooled.perforated and abs(fooled.rear_crater_diameter - 1.2e-3) <= DX
+
+
+def test_crater_plot_with_floor_and_rear_lip(tmp_path):
+    perforated = crater_plate(1.3e-3, hole_radius=0.45e-3, rear_ridge_radius=0.8e-3)
+    for name, last in (("lip", perforated), ("floor", crater_plate(1.3e-3))):
+        case = _case(tmp_path, last, name=f"dump.{name}")
+        path = plot_crater(case, measure_crater(case), tmp_path / f"{name}.png")
+        assert path.stat().st_size > 1000
 
 
 def test_no_rear_crater_without_perforation_or_lip(tmp_path):
