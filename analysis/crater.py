@@ -49,8 +49,9 @@ D_hole = 2 r_min - dx (0 when not perforated). Without a known impact speed B = 
 Front crater depth (what the Cour-Palais crater-depth equation P_inf predicts: the penetration
 into a semi-infinite target, from the original surface to the crater floor), measured on the
 plate body B (above: no fast debris, no front ejecta, and no projectile material unless
-material="body", which measures to the top of the projectile residue on the floor). The floor profile
-is the front profile of B with the median instead of the mean over the non-empty cells of a ring,
+material="body", which measures to the top of the projectile residue on the floor). The floor
+profile is the front profile of B with the median instead of the mean over the non-empty cells
+of a ring,
 
     z_fl(r_k) = median over the non-empty cells (k, s) of max z of B in the cell,
 
