@@ -62,13 +62,15 @@ and the floor is its deepest ring among the rings with at least 3 non-empty cell
 
 Why this estimator: the highest particle of a cell is the surface there, as for z_top; the median
 over the sectors makes a ring's floor height independent of particles left loose above the
-floor in fewer than half of its cells (a mean moves by their height / the cells); the 3-cell minimum leaves out ring 0, which
-on the lattice is one column (one cell), so that a single stray or missing particle on the axis
-cannot set the depth; and the deepest ring, not ring 0, finds the floor wherever it is deepest.
+floor in fewer than half of its cells (a mean moves by their height / the cells); the 3-cell
+minimum leaves out ring 0, which on the lattice is one column (one cell), so that a single stray
+or missing particle on the axis cannot set the depth; and the deepest ring, not ring 0, finds the
+floor wherever it is deepest.
 Fast debris leaving the floor is not in B at all (body_speed). Leaving ring 0 out costs about
 0.75 w^2 / rho on a floor of radius of curvature rho (ring 1's median lies between its columns at
 r = w and sqrt(2) w): 0.01 mm for w = 0.125 mm, rho = 1.2 mm. Both z_front and z_floor are
 particle centres.
+
 The depth is only defined for an unperforated plate; otherwise it is NaN and
 `crater_depth_status` (depth_status) says why:
 
@@ -95,8 +97,9 @@ backwards, -z); bulge radius r_b = the radius of the outermost ring k_e of the r
 consecutive rings whose z_bot < z_rear - dx/2 that holds the lowest ring of z_bot (0 if that
 ring is not dx/2 behind z_rear). The run is taken around the lowest ring, not from the axis
 outwards, because a plug or spall pushed out of the centre leaves the centre of the rear side
-raised inside the bulge (the 1 km/s, 1 mm quick case). Bulge diameter (unperforated plates; NaN when perforated) D_b = 2 r_e, with the edge
-r_e where z_bot crosses z_rear - dx/2, interpolated linearly between rings k_e and k_e + 1:
+raised inside the bulge (the 1 km/s, 1 mm quick case). Bulge diameter (unperforated plates;
+NaN when perforated) D_b = 2 r_e, with the edge r_e where z_bot crosses z_rear - dx/2,
+interpolated linearly between rings k_e and k_e + 1:
 
     r_e = r_{k_e} + w (z_rear - dx/2 - z_bot(r_{k_e})) / (z_bot(r_{k_e + 1}) - z_bot(r_{k_e}))
 
