@@ -327,11 +327,10 @@ def bulge_run_end(rear: Profile, z_rear: float, dx: float) -> int:
     return k
 
 
-def bulge_edge_radius(rear: Profile, z_rear: float, dx: float) -> float:
-    """Radius where z_bot crosses z_rear - dx/2 at the outer end of the bulge run: linear
-    interpolation between its last ring k and ring k + 1 (r_k when ring k + 1 is undefined or
-    beyond r_max); 0 when there is no run."""
-    k = bulge_run_end(rear, z_rear, dx)
+def bulge_edge_radius(rear: Profile, z_rear: float, dx: float, k: int) -> float:
+    """Radius where z_bot crosses z_rear - dx/2 at the outer end of the bulge run, whose last ring
+    k is bulge_run_end(): linear interpolation between ring k and ring k + 1 (r_k when ring k + 1
+    is undefined or beyond r_max); 0 when there is no run (k < 0)."""
     if k < 0:
         return 0.0
     radius = float(rear.r[k])
@@ -408,7 +407,7 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     bulge_height = g.z_rear - lowest
     run_end = bulge_run_end(rear, g.z_rear, dx)
     bulge_radius = float(rear.r[run_end]) if run_end >= 0 else 0.0
-    bulge_diameter = math.nan if perforated else 2 * bulge_edge_radius(rear, g.z_rear, dx)
+    bulge_diameter = math.nan if perforated else 2 * bulge_edge_radius(rear, g.z_rear, dx, run_end)
     return CraterResult(
         dx=dx, z_front=g.z_front, z_rear=g.z_rear, ring_width=w, sectors=sectors, front=front,
         rear=rear, ridge=ridge, found=found, diameter=diameter, profile_depth=profile_depth,
