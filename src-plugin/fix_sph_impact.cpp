@@ -381,7 +381,7 @@ void FixSPHImpact::advance_state(double dt)
     // corrected velocity gradient L = LV M^-1 where M is invertible: for the stress rate with
     // correction yes; for both density and stress of an intact particle with failed neighbours
     // (LV and M leave them out, and LV M^-1 is exact for linear fields over the neighbours it
-    // keeps). Where M is singular (too few intact neighbours) the plain sum over all neighbours
+    // keeps). Where |det M| <= 1e-3 (too few intact neighbours) the plain sum over all neighbours
     // stands: unbiased, the particle then deforms with the debris around it
     const bool renormalise = damage && s[Column::EXCLUDED] > 0.0;
     if (corrected || renormalise) {

@@ -555,7 +555,7 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
   // keeps), whichever way the pair moves. The choice must not depend on the pair's motion: keeping
   // the approaching failed neighbours and leaving out the receding ones compresses an intact
   // particle embedded in debris step after step (a ratchet). The plain sum L keeps every neighbour,
-  // unbiased: it is the fallback where the kept neighbours cannot renormalise (M singular). The
+  // unbiased: it is the fallback where the kept neighbours cannot renormalise (|det M| <= 1e-3). The
   // failed particle counts all its neighbours.
   t.wa = -b.m / a.rho;
   t.wb = -a.m / b.rho;
