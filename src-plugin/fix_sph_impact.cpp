@@ -110,7 +110,7 @@ FixSPHImpact::FixSPHImpact(LAMMPS *lmp, int narg, char **arg) :
 
   time_integrate = 1;
   restart_peratom = 1;
-  maxexchange = Column::NPERSIST;
+  maxexchange = Column::NPERSIST + 1;    // pack_exchange
   comm_forward = nforward;
   peratom_flag = 1;
   size_peratom_cols = Output::NCOLUMNS;
@@ -308,6 +308,11 @@ void FixSPHImpact::update_derived_state()
       for (int k = 0; k < 6; k++) s[Column::S + k] = 0.0;
     }
     s[Column::SOUND] = sqrt(eos.sound_speed * eos.sound_speed + 4.0 * shear / (3.0 * s[Column::RHO]));
+    if (damage) {
+      double sigma[6];
+      for (int k = 0; k < 6; k++) sigma[k] = s[Column::S + k] - (k < 3 ? s[Column::PRESSURE] : 0.0);
+      s[Column::NO_TENSION] = hasNoTension(sigma) ? 1.0 : 0.0;
+    }
     const double epsilon = pair->artificial_stress_epsilon();
     if (epsilon > 0.0) {
       Eigen::Matrix3d sigma = fromVoigt(&s[Column::S]);
@@ -588,17 +593,21 @@ void FixSPHImpact::set_arrays(int i)
   memset(state[i], 0, Column::NCOLUMNS * sizeof(double));
 }
 
+// the state proper, and the NO_TENSION flag that the next gradient pass reads before the derived
+// columns are recomputed (a restart recomputes it in setup)
 int FixSPHImpact::pack_exchange(int i, double *buf)
 {
   for (int k = 0; k < Column::NPERSIST; k++) buf[k] = state[i][k];
-  return Column::NPERSIST;
+  buf[Column::NPERSIST] = state[i][Column::NO_TENSION];
+  return Column::NPERSIST + 1;
 }
 
 int FixSPHImpact::unpack_exchange(int nlocal, double *buf)
 {
   memset(state[nlocal], 0, Column::NCOLUMNS * sizeof(double));
   for (int k = 0; k < Column::NPERSIST; k++) state[nlocal][k] = buf[k];
-  return Column::NPERSIST;
+  state[nlocal][Column::NO_TENSION] = buf[Column::NPERSIST];
+  return Column::NPERSIST + 1;
 }
 
 int FixSPHImpact::pack_restart(int i, double *buf)
@@ -640,6 +649,7 @@ int FixSPHImpact::pack_forward_comm(int n, int *list, double *buf, int, int *)
       for (int a = 0; a < 3; a++) buf[m++] = v[j][a];
       buf[m++] = state[j][Column::RHO];
       buf[m++] = state[j][Column::H];
+      buf[m++] = state[j][Column::NO_TENSION];
     }
     return m;
   }
@@ -659,6 +669,7 @@ void FixSPHImpact::unpack_forward_comm(int n, int first, double *buf)
       for (int a = 0; a < 3; a++) v[i][a] = buf[m++];
       state[i][Column::RHO] = buf[m++];
       state[i][Column::H] = buf[m++];
+      state[i][Column::NO_TENSION] = buf[m++];
     }
     return;
   }

@@ -41,7 +41,12 @@ namespace Column {
     PRESSURE = NPERSIST,    // from the EOS (Pa)
     SOUND,                  // longitudinal sound speed sqrt(c_eos^2 + 4G/(3 rho)) (m/s)
     RSTRESS,                // artificial stress R, 6 values (Pa m^6/kg^2)
-    DE_PAIR = RSTRESS + 6,  // force pass sum: de/dt, stress power and dissipative heating (W/kg)
+    NO_TENSION = RSTRESS + 6,     // 1: no tensile principal stress in S - P I (with failure: an
+                                  // intact particle keeps its failed neighbours in its gradient).
+                                  // Set with the pressure, used in the next step's gradient pass:
+                                  // carried with migrating atoms, sent to ghosts with the
+                                  // half-step velocities
+    DE_PAIR,                // force pass sum: de/dt, stress power and dissipative heating (W/kg)
     VSIG,                   // force pass max: signal velocity (m/s)
     XSPH,                   // force pass sum: XSPH velocity correction, 3 values (m/s)
     L = XSPH + 3,           // gradient pass sum: velocity gradient dv_a/dx_b, 9 values row-major

@@ -550,17 +550,19 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
   double xij[3], r2, r, hij, g[3];
   if (!pair_in_support(a.x, b.x, a.h, b.h, xij, r2, r, hij, g)) return false;
   const double vij[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
-  // a crack is not a stretch of the intact side: a failed neighbour is left out of an intact
-  // particle's corrected gradient LV M^-1 (fix sph/impact renormalises it over the neighbours it
-  // keeps), whichever way the pair moves. The choice must not depend on the pair's motion: keeping
-  // the approaching failed neighbours and leaving out the receding ones compresses an intact
-  // particle embedded in debris step after step (a ratchet). The plain sum L keeps every neighbour,
-  // unbiased: it is the fallback where the kept neighbours cannot renormalise (|det M| <= 1e-3). The
-  // failed particle counts all its neighbours.
+  // a crack is not a stretch of the intact side: a failed neighbour is left out of the corrected
+  // gradient LV M^-1 of an intact particle in tension (fix sph/impact renormalises it over the
+  // neighbours it keeps), whichever way the pair moves; a compressed intact particle keeps it, so
+  // that its density sees the pairs its stress power is summed over (leavesOutOfGradient). The
+  // choice must not depend on the pair's motion: keeping the approaching failed neighbours and
+  // leaving out the receding ones compresses an intact particle embedded in debris step after
+  // step (a ratchet). The plain sum L keeps every neighbour, unbiased: it is the fallback where the
+  // kept neighbours cannot renormalise (|det M| <= 1e-3). The failed particle counts all its
+  // neighbours.
   t.wa = -b.m / a.rho;
   t.wb = -a.m / b.rho;
-  t.excluded_a = b.failed && !a.failed;
-  t.excluded_b = a.failed && !b.failed;
+  t.excluded_a = leavesOutOfGradient(a.failed, a.has_no_tension, b.failed);
+  t.excluded_b = leavesOutOfGradient(b.failed, b.has_no_tension, a.failed);
   // L_a += -(m_b/rho_a) v_ab (x) g,  L_b += -(m_a/rho_b) v_ab (x) g  (grad_b W_ba = -g)
   for (int p = 0; p < 3; p++)
     for (int q = 0; q < 3; q++) t.vg[3 * p + q] = vij[p] * g[q];
@@ -628,6 +630,7 @@ void PairSPHImpact::compute_velocity_gradient()
     s.rho = state[i][Column::RHO];
     s.h = state[i][Column::H];
     s.failed = damage && damage->failed(i);
+    s.has_no_tension = damage && state[i][Column::NO_TENSION] > 0.0;
     return s;
   };
   auto mirror = [](const GradientSide &s, const Reflection &r, double *xbuf, double *vbuf) {

@@ -106,6 +106,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     const double *x, *v;
     double m, rho, h;
     bool failed;
+    bool has_no_tension;            // no tensile principal stress (Column::NO_TENSION)
   };
   struct GradientTerm {
     double wa, wb, Va, Vb;          // weights of v_ab (x) g in L_a, L_b; volumes for LV and M

@@ -141,6 +141,34 @@ inline void compressivePart(const double *v, double *out)
   toVoigt(Q * lambda.asDiagonal() * Q.transpose(), out);
 }
 
+// Failure (fix sph/damage): true when sigma (Voigt, xx yy zz xy xz yz) has no tensile principal
+// value (all eigenvalues <= 0). A negative definite sigma (Sylvester's criterion on -sigma) is
+// decided without the eigen decomposition.
+inline bool hasNoTension(const double *sigma)
+{
+  const double m11 = -sigma[0], m22 = -sigma[1], m33 = -sigma[2], m12 = -sigma[3], m13 = -sigma[4],
+               m23 = -sigma[5];
+  const double minor2 = m11 * m22 - m12 * m12;
+  const double det = m11 * (m22 * m33 - m23 * m23) - m12 * (m12 * m33 - m23 * m13) +
+      m13 * (m12 * m23 - m22 * m13);
+  if (m11 > 0.0 && minor2 > 0.0 && det > 0.0) return true;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal;
+  principal.computeDirect(fromVoigt(sigma), Eigen::EigenvaluesOnly);
+  return principal.eigenvalues().maxCoeff() <= 0.0;
+}
+
+// Failure: does particle a leave its neighbour b out of its corrected velocity gradient LV M^-1?
+// Only an intact particle with a tensile principal stress leaves out a failed neighbour: a crack
+// opens in tension, and a failed neighbour does not stretch it. A compressed intact particle keeps
+// it: its stress power is summed over all its pairs (with the compressive part of its stress,
+// which is then all of it), so its density must see the same neighbours, or its energy follows
+// pair work at constant density and it leaves its isentrope (cooling below 0 K next to receding
+// debris, heating next to debris pushed into it). The rule does not depend on the pair's motion.
+inline bool leavesOutOfGradient(bool a_failed, bool a_has_no_tension, bool b_failed)
+{
+  return b_failed && !a_failed && !a_has_no_tension;
+}
+
 }    // namespace SPHImpact
 
 #endif

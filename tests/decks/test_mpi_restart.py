@@ -9,7 +9,7 @@ from deckrun import POTENTIALS, REPO, run_ok
 
 DECK = (REPO / "examples" / "sphere_plate" / "in.sphere_plate").read_text()
 SMALL = {"speed": 5, "side": 2, "thickness": 1, "steps": 120, "every": 40, "potentials": POTENTIALS}
-FINAL = "write_dump all custom final.dump id type x y z vx vy vz f_sph[1] f_sph[2] f_sph[4] f_sph[6] modify sort id format float %.17g\n"
+FINAL = "write_dump all custom final.dump id type x y z vx vy vz f_sph[1] f_sph[2] f_sph[4] f_sph[6] f_damage[2] modify sort id format float %.17g\n"
 
 
 INITIAL = "write_dump all custom initial.dump id x y z modify sort id format float %.17g\n"
@@ -49,11 +49,14 @@ def test_same_answer_on_1_2_and_4_ranks(tmp_path):
         frames[n] = by_initial_site(tmp_path / f"np{n}")
     reference = frames[1]
     assert reference.natoms > 1000
-    # the projectile has moved and deformed the plate
+    # the projectile has moved and deformed the plate, and material has failed next to intact
+    # material (the failure rules, and the flags the ranks exchange for them, are exercised)
     assert reference["f_sph[2]"].max() > 1e9
+    assert reference["f_damage[2]"].sum() >= 20
     for n in (2, 4):
         assert relative_difference(frames[n], reference) < 1e-9, f"{n} ranks"
         assert relative_difference(frames[n], reference, ("vx", "vy", "vz")) < 1e-6, f"{n} ranks"
+        assert np.array_equal(frames[n]["f_damage[2]"], reference["f_damage[2]"]), f"{n} ranks"
 
 
 def test_restart_continues_the_run(tmp_path):
@@ -74,6 +77,8 @@ def test_restart_continues_the_run(tmp_path):
     b = final_state(tmp_path / "restarted")
     assert np.array_equal(a["id"], b["id"])
     assert relative_difference(a, b) < 1e-9
+    assert a["f_damage[2]"].sum() >= 20
+    assert np.array_equal(a["f_damage[2]"], b["f_damage[2]"])
     for column in ("f_sph[1]", "f_sph[2]", "f_sph[4]", "f_sph[6]"):
         scale = np.abs(a[column]).max()
         assert np.abs(a[column] - b[column]).max() <= 1e-6 * scale, column

@@ -136,6 +136,44 @@ TEST(CompressivePart, DropsExactlyThePositivePrincipalStresses)
   for (int k = 0; k < 6; ++k) EXPECT_EQ(out[k], compression[k]);
 }
 
+TEST(HasNoTension, AgreesWithTheLargestPrincipalStress)
+{
+  // random symmetric tensors about a mean of -0.5 GPa: the answer is the sign of the largest
+  // eigenvalue, worked out here with Eigen's iterative solver (the code uses a shortcut and the
+  // direct solver)
+  std::srand(4242);
+  int compressed = 0, tensile = 0;
+  for (int n = 0; n < 4000; ++n) {
+    Eigen::Matrix3d a = Eigen::Matrix3d::Random() * 1.0e9;
+    Eigen::Matrix3d sigma = 0.5 * (a + a.transpose()) - 0.5e9 * Eigen::Matrix3d::Identity();
+    double v[6];
+    toVoigt(sigma, v);
+    const double lambda_max = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sigma).eigenvalues().maxCoeff();
+    if (std::abs(lambda_max) < 1e-6 * sigma.norm()) continue;    // too close to call
+    EXPECT_EQ(hasNoTension(v), lambda_max < 0.0) << "largest principal stress " << lambda_max;
+    (lambda_max < 0.0 ? compressed : tensile)++;
+  }
+  EXPECT_GT(compressed, 500);
+  EXPECT_GT(tensile, 500);
+  // uniaxial strain of a solid: compressive mean stress with one principal stress in tension
+  const double shear_tension[6] = {-1e8, -1e8, 2e7, 0, 0, 0};
+  EXPECT_FALSE(hasNoTension(shear_tension));
+  const double hydrostatic_zero[6] = {0, 0, 0, 0, 0, 0};
+  EXPECT_TRUE(hasNoTension(hydrostatic_zero));
+  const double isotropic_tension[6] = {1e6, 1e6, 1e6, 0, 0, 0};
+  EXPECT_FALSE(hasNoTension(isotropic_tension));
+}
+
+TEST(LeavesOutOfGradient, OnlyAnIntactParticleInTensionLeavesOutAFailedNeighbour)
+{
+  // (a failed, a without tension, b failed) -> a leaves b out
+  EXPECT_TRUE(leavesOutOfGradient(false, false, true));
+  EXPECT_FALSE(leavesOutOfGradient(false, true, true));     // compressed: keeps the debris
+  EXPECT_FALSE(leavesOutOfGradient(false, false, false));   // intact neighbour
+  EXPECT_FALSE(leavesOutOfGradient(true, false, true));     // failed particles count everything
+  EXPECT_FALSE(leavesOutOfGradient(true, true, false));
+}
+
 TEST(ArtificialStressFactor, FiniteForMaterialExpandedFiftyTimes)
 {
   // a tensile particle at rho0/50 with h at hmax = 1.25 h0, h0 = 1.2 dp0: the pair weight must be
