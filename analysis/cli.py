@@ -6,6 +6,7 @@
     cloud    debris-cloud velocities and a side view coloured by speed
     all      all of the above for one case
     matrix   all of the above for every case folder of a glob: table and trend plots
+    readout  are the answers converged in simulated time (over the last frames of the dump)?
 
 A CASE is a folder with log.lammps and a dump (dump.sphere_plate or the only dump* file), or a
 dump file. Lengths on the command line are in metres (SI, as the deck); results are printed in
@@ -146,6 +147,17 @@ def build_parser() -> argparse.ArgumentParser:
     _crater_options(p)
     _witness_options(p)
     _cloud_options(p)
+    p = sub.add_parser("readout", help="are the answers converged in simulated time?",
+                       description="Crater, hole, front and rear ejecta mass and largest fragment "
+                       "at every dump frame of the last WINDOW of the simulated time: converged "
+                       "when none moves by more than TOLERANCE of its last value (or a resolution "
+                       "floor); the trend of each over the window. Exit code 0 either way.")
+    p.add_argument("case", help="case folder (log.lammps + dump)")
+    p.add_argument("--window", type=float, default=0.25,
+                   help="fraction of the simulated time at the end that is judged (0.25)")
+    p.add_argument("--tolerance", type=float, default=0.02,
+                   help="largest relative change allowed over the window (0.02)")
+    p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("matrix", help="every case folder of a glob: table and trend plots",
                        description="Analyse every case folder matching the patterns (quote them: "
                        "'runs/v*_t*'); write matrix.csv, matrix.md and the trend plots of crater "
@@ -284,8 +296,23 @@ def _matrix(args) -> int:
     return 1 if failures else 0
 
 
+def _readout(args) -> dict:
+    from analysis.readout import readout
+    result = readout(args.case, window=args.window, relative=args.tolerance).summary()
+    if args.json:
+        return result
+    # one line per quantity for the terminal
+    flat = {k: v for k, v in result.items() if k != "quantities"}
+    for name, q in result["quantities"].items():
+        trend = f", trend {q['trend_per_us']:+.3g}/us" if q["trend_per_us"] is not None else ""
+        value = f"{q['value']:.4g}" if q["value"] is not None else "none"
+        flat[name] = (f"{value} {'converged' if q['converged'] else 'NOT converged'}"
+                      f"{': ' + q['reason'] if q['reason'] else ''}{trend}")
+    return flat
+
+
 COMMANDS = {"crater": _crater, "ejecta": _ejecta, "witness": _witness, "cloud": _cloud,
-            "all": _all}
+            "all": _all, "readout": _readout}
 
 
 def main(argv=None) -> int:

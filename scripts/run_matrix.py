@@ -22,6 +22,7 @@ See doc/impact_decks.md.
 from __future__ import annotations
 
 import argparse
+import copy
 import csv
 import json
 import os
@@ -460,11 +461,56 @@ def analyse(case: Case, dry_run: bool) -> str:
     return f"analysed -> {answers}"
 
 
+READOUT = "readout.json"
+
+
+def readout(case: Case, args) -> dict | None:
+    """The read-out judgment of a done case (`python3 -m analysis readout`, issue 14's rule):
+    cached in <case>/analysis/readout.json while the case and the rule's settings are the same.
+    None when the analysis failed (its error is in analysis/error.txt)."""
+    folder = case.folder
+    out = folder / "analysis"
+    path = out / READOUT
+    if path.is_file() and path.stat().st_mtime >= (folder / DONE).stat().st_mtime:
+        try:
+            cached = json.loads(path.read_text())
+            if (cached.get("window") == args.window
+                    and cached.get("relative_tolerance") == args.converge):
+                return cached
+        except ValueError:
+            pass
+    out.mkdir(exist_ok=True)
+    env = dict(os.environ, PYTHONPATH=str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    proc = subprocess.run([PYTHON, "-m", "analysis", "readout", str(folder), "--json",
+                           "--window", repr(args.window), "--tolerance", repr(args.converge)],
+                          env=env, capture_output=True, text=True)
+    if proc.returncode != 0:
+        (out / "error.txt").write_text(proc.stdout + proc.stderr)
+        return None
+    path.write_text(proc.stdout)
+    result = json.loads(proc.stdout)
+    record = load_record(folder)
+    brief = {k: v for k, v in result.items() if k != "quantities"}
+    brief["trends_per_us"] = {n: q["trend_per_us"] for n, q in result["quantities"].items()}
+    record.setdefault("readouts", []).append(brief)
+    (folder / RECORD).write_text(json.dumps(record, indent=1) + "\n")
+    return result
+
+
+def readout_text(result: dict | None) -> str:
+    if result is None:
+        return "read-out FAILED (see analysis/error.txt)"
+    if result["converged"]:
+        return f"converged at {result['time_us']:.3g} us"
+    return f"not converged at {result['time_us']:.3g} us ({', '.join(result['not_converged'])})"
+
+
 # ----------------------------------------------------------------------------- summary
 
 SUMMARY_COLUMNS = ["case", "resolution", "speed_km_s", "thickness_mm", "dx_mm", "side_mm",
                    "particles", "status", "step", "sim_time_us", "runs", "ranks", "wall_s",
-                   "core_s", "core_s_per_sim_us", "wall_s_this_invocation", "folder"]
+                   "core_s", "core_s_per_sim_us", "wall_s_this_invocation", "converged",
+                   "readout_us", "folder"]
 
 
 def summary_row(case: Case, args, this_wall: float | None) -> dict:
@@ -489,7 +535,19 @@ def summary_row(case: Case, args, this_wall: float | None) -> dict:
             "wall_s": f"{wall:.1f}" if runs else "", "core_s": f"{core:.1f}" if runs else "",
             "core_s_per_sim_us": f"{core / sim:.1f}" if (sim and runs) else "",
             "wall_s_this_invocation": f"{this_wall:.1f}" if this_wall is not None else "",
+            "converged": converged_column(record), "readout_us": readout_column(record),
             "folder": str(case.folder)}
+
+
+def converged_column(record: dict) -> str:
+    """yes / no from the case's last read-out judgment, empty if it was never judged."""
+    judged = record.get("readouts") or []
+    return ("yes" if judged[-1]["converged"] else "no") if judged else ""
+
+
+def readout_column(record: dict) -> str:
+    judged = record.get("readouts") or []
+    return f"{judged[-1]['time_us']:.4g}" if judged else ""
 
 
 # ----------------------------------------------------------------------------- main
@@ -535,6 +593,16 @@ def parse_args(argv=None):
                    help="any other deck variable (e.g. dx=0.08 side=10 for a resolution study)")
     p.add_argument("--mpirun", default="mpirun -np {ranks} --oversubscribe",
                    help="launcher for --ranks > 1, {ranks} is replaced (default: %(default)s)")
+    g = p.add_argument_group("read-out time (doc/impact_decks.md, section Read-out time)")
+    g.add_argument("--converge", type=float, metavar="TOL",
+                   help="run each case until its answers (crater, hole, front and rear ejecta, "
+                   "largest fragment) change by less than TOL (relative, e.g. 0.02) over the last "
+                   "WINDOW of its simulated time, extending it by GROWTH up to CAP")
+    g.add_argument("--window", type=float, default=0.25,
+                   help="fraction of the simulated time judged (default 0.25)")
+    g.add_argument("--cap", type=float, help="longest simulated time, us (default 2.5 x --time)")
+    g.add_argument("--growth", type=float, default=1.5,
+                   help="factor of the simulated time of each extension (default 1.5)")
     p.add_argument("--dry-run", action="store_true", help="list the cases and what would be done")
     p.add_argument("--analyse", "--analyze", action="store_true",
                    help="run `python3 -m analysis all` on every done case")
@@ -545,6 +613,22 @@ def parse_args(argv=None):
         args.time = PRESETS[args.resolution]["time"]
     if args.time <= 0:
         p.error("--time must be > 0")
+    if args.converge is not None:
+        if not 0.0 < args.converge < 1.0:
+            p.error(f"--converge {args.converge:g}: expected a relative tolerance in (0, 1), e.g. 0.02")
+        if not 0.0 < args.window < 1.0:
+            p.error(f"--window {args.window:g}: expected a fraction of the simulated time in (0, 1)")
+        if args.growth <= 1.0:
+            p.error(f"--growth {args.growth:g}: expected a factor > 1")
+        if args.cap is None:
+            args.cap = 2.5 * args.time
+        if args.cap < args.time:
+            p.error(f"--cap {args.cap:g} us is shorter than --time {args.time:g} us")
+        if args.dumpevery is None:
+            # frames to judge: one per thermo row (about 0.3 us at the quick preset)
+            args.dumpevery = args.every or 100
+        elif args.dumpevery == 0:
+            p.error("--converge needs frames in the window: --dumpevery 0 keeps only the last one")
     args.var = dict(args.var)
     return args
 
@@ -571,46 +655,17 @@ def main(argv=None) -> int:
     rows, failed = [], 0
     for i, case in enumerate(cases, 1):
         head = f"[{i:2d}/{n}] {case.name:<10}"
-        state = case_state(case, args.time, args.materials)
-        wall = None
-        if state.kind == "done":
-            line = (f"skipped (done: t = {state.done.get('time_us', float('nan')):.4g} us at step "
-                    f"{state.step}, {case.particles:,} particles)")
-        elif state.kind == "conflict":
-            failed += 1
-            line = (f"skipped: {case.folder} holds a done run of another case "
-                    f"({state.done['why']}); use another --out")
-        elif state.kind == "busy":
-            line = f"skipped (being run by {state.done['owner']}; delete {case.folder / LOCK} if stale)"
-        elif args.dry_run:
-            what = {"new": "run", "resume": f"resume from {state.restart}",
-                    "extend": f"extend from {FINAL} (done to {state.done.get('time_us', 0):.4g} us)"}[state.kind]
-            line = f"would {what}: {case.particles:,} particles -> {case.folder}"
-        else:
-            print(f"{head} running ({state.kind}{' from ' + state.restart if state.restart else ''}, "
-                  f"{case.particles:,} particles) ...", flush=True)
-            try:
-                entry = run_case(case, state, args)
-            except KeyboardInterrupt:
-                print(f"{head} interrupted: rerun the same command to resume from the last restart file")
-                rows.append(summary_row(case, args, None))
-                write_summary(root, rows, args)
-                return 130
-            wall = entry["wall_s"]
-            after = case_state(case, args.time, args.materials)
-            if entry["status"] == "done":
-                line = (f"done in {wall:.1f} s wall ({args.ranks} rank(s)), {case.particles:,} particles, "
-                        f"t = {after.done.get('time_us', float('nan')):.4g} us at step {after.step}")
-            elif entry["status"] == "stopped":
-                line = f"stopped after {wall:.1f} s at step {after.step} (rerun to continue)"
-            else:
-                failed += 1
-                line = f"FAILED after {wall:.1f} s (rc {entry['returncode']}): {entry.get('error')}; see {case.folder / SCREEN}"
-        if args.analyse and case_state(case, args.time, args.materials).kind == "done":
-            result = analyse(case, args.dry_run)
-            if "FAILED" in result:
-                failed += 1
-            line += f"; {result}"
+        try:
+            line, bad, wall = run_one(case, args, head)
+            if args.converge is not None and not args.dry_run and not bad:
+                line, more, wall = run_until_converged(case, args, head, line, wall)
+                bad += more
+        except KeyboardInterrupt:
+            print(f"{head} interrupted: rerun the same command to resume from the last restart file")
+            rows.append(summary_row(case, args, None))
+            write_summary(root, rows, args)
+            return 130
+        failed += bad
         print(f"{head} {line}", flush=True)
         rows.append(summary_row(case, args, wall))
     if not args.dry_run:
@@ -625,6 +680,71 @@ def main(argv=None) -> int:
         path = write_summary(root, rows, args)
         print(f"run_matrix: summary of {len(rows)} cases in {path}")
     return 1 if failed else 0
+
+
+def run_one(case: Case, args, head: str) -> tuple[str, int, float | None]:
+    """Run (or skip, resume, extend) one case to args.time, analyse it with --analyse. Returns
+    the line to print, the number of failures (0 or 1) and the wall time of this invocation."""
+    state = case_state(case, args.time, args.materials)
+    wall, failed = None, 0
+    if state.kind == "done":
+        line = (f"skipped (done: t = {state.done.get('time_us', float('nan')):.4g} us at step "
+                f"{state.step}, {case.particles:,} particles)")
+    elif state.kind == "conflict":
+        failed = 1
+        line = (f"skipped: {case.folder} holds a done run of another case "
+                f"({state.done['why']}); use another --out")
+    elif state.kind == "busy":
+        line = f"skipped (being run by {state.done['owner']}; delete {case.folder / LOCK} if stale)"
+    elif args.dry_run:
+        what = {"new": "run", "resume": f"resume from {state.restart}",
+                "extend": f"extend from {FINAL} (done to {state.done.get('time_us', 0):.4g} us)"}[state.kind]
+        line = f"would {what}: {case.particles:,} particles -> {case.folder}"
+    else:
+        print(f"{head} running ({state.kind}{' from ' + state.restart if state.restart else ''}, "
+              f"{case.particles:,} particles, to {fmt(args.time)} us) ...", flush=True)
+        entry = run_case(case, state, args)
+        wall = entry["wall_s"]
+        after = case_state(case, args.time, args.materials)
+        if entry["status"] == "done":
+            line = (f"done in {wall:.1f} s wall ({args.ranks} rank(s)), {case.particles:,} particles, "
+                    f"t = {after.done.get('time_us', float('nan')):.4g} us at step {after.step}")
+        elif entry["status"] == "stopped":
+            line = f"stopped after {wall:.1f} s at step {after.step} (rerun to continue)"
+        else:
+            failed = 1
+            line = f"FAILED after {wall:.1f} s (rc {entry['returncode']}): {entry.get('error')}; see {case.folder / SCREEN}"
+    if args.analyse and case_state(case, args.time, args.materials).kind == "done":
+        result = analyse(case, args.dry_run)
+        if "FAILED" in result:
+            failed = 1
+        line += f"; {result}"
+    return line, failed, wall
+
+
+def run_until_converged(case: Case, args, head: str, line: str, wall: float | None):
+    """The read-out rule: judge the done case; while it is not converged and shorter than the
+    cap, extend it by --growth and judge it again. Returns (line, failures, wall)."""
+    failed = 0
+    target = args.time
+    while case_state(case, target, args.materials).kind == "done":
+        judged = readout(case, args)
+        line += f"; {readout_text(judged)}"
+        if judged is None:
+            return line, 1, wall
+        if judged["converged"] or judged["time_us"] >= args.cap * (1 - 1e-9):
+            if not judged["converged"]:
+                line += f" (the cap, {fmt(args.cap)} us: trends in {case.folder / 'analysis' / READOUT})"
+            break
+        print(f"{head} {line}", flush=True)
+        target = min(args.cap, max(target, judged["time_us"]) * args.growth)
+        longer = copy.copy(args)
+        longer.time = target
+        line, failed, more = run_one(case, longer, head)
+        wall = (wall or 0.0) + (more or 0.0)
+        if failed:
+            break
+    return line, failed, wall
 
 
 def write_summary(root: Path, rows: list[dict], args) -> Path:

@@ -4,6 +4,8 @@ from its restart file (-var resume yes) ends in the same state as the uninterrup
 scripts/run_matrix.py --dry-run lists the 15 cases and skips a case marked done."""
 from __future__ import annotations
 
+import csv
+import json
 import os
 import re
 import subprocess
@@ -141,9 +143,9 @@ def test_resume_with_other_geometry_is_refused(uninterrupted, tmp_path):
     assert "other particle masses" in proc.stdout + proc.stderr
 
 
-def runner(*args):
+def runner(*args, timeout=60):
     proc = subprocess.run([sys.executable, str(RUNNER), *map(str, args)], capture_output=True,
-                          text=True, timeout=60)
+                          text=True, timeout=timeout)
     return proc.returncode, proc.stdout + proc.stderr
 
 
@@ -274,3 +276,35 @@ def test_stopped_quarter_model_resumes_to_the_same_final_state(tmp_path):
     assert np.abs(xa - xb).max() <= 1e-9 * np.abs(xa).max()
     assert (xa[:, :2] > 0).all()      # nothing crossed the planes
     assert "symmetry quarter" in (tmp_path / "split" / "impact.done").read_text()
+
+
+def test_matrix_runner_extends_a_case_until_converged_or_the_cap(tmp_path):
+    """--converge: a case that is not converged at --time is extended by --growth up to --cap,
+    each judgment recorded; a second invocation judges from the cache and runs nothing."""
+    out = tmp_path / "runs"
+    args = ("--out", out, "--speeds", "5", "--thicknesses", "1", "--var", "dx=0.25",
+            "--var", "side=4", "--time", "0.6", "--converge", "0.02", "--cap", "1.4",
+            "--growth", "1.5", "--every", "20")
+    rc, text = runner(*args, timeout=600)
+    assert rc == 0, text
+    folder = out / "quick" / "v5_t1"
+    record = json.loads((folder / "run_matrix.json").read_text())
+    judged = record["readouts"]
+    # the crater and the hole of a 5 km/s impact still grow at 0.6 us: extended to 0.9, then 1.35
+    assert not judged[0]["converged"] and judged[0]["time_us"] == pytest.approx(0.6, abs=0.02)
+    assert [r["kind"] for r in record["runs"]][:2] == ["new", "extend"]
+    last = judged[-1]
+    assert last["converged"] or last["time_us"] == pytest.approx(1.4, abs=0.02)
+    assert last["time_us"] <= 1.4 + 0.02
+    assert all(b["time_us"] > a["time_us"] for a, b in zip(judged, judged[1:]))
+    # every frame of the window judged: one dump frame per thermo row
+    readout = json.loads((folder / "analysis" / "readout.json").read_text())
+    assert readout["frames_in_window"] >= 3
+    rows = {r["case"]: r for r in csv.DictReader(open(out / "quick" / "summary.csv"))}
+    assert rows["v5_t1"]["converged"] == ("yes" if last["converged"] else "no")
+    assert float(rows["v5_t1"]["readout_us"]) == pytest.approx(last["time_us"], rel=1e-3)
+    rc, text = runner(*args)
+    assert rc == 0 and "skipped (done" in text and "running" not in text
+    assert len(json.loads((folder / "run_matrix.json").read_text())["readouts"]) == len(judged)
+    rc, text = runner(*args, "--growth", "1")
+    assert rc != 0 and "--growth 1: expected a factor > 1" in text
