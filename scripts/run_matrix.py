@@ -109,6 +109,7 @@ class Case:
     side: float
     diameter: float
     symmetry: str = "none"
+    edges: str = "held"
 
     @property
     def name(self) -> str:
@@ -153,6 +154,9 @@ def mismatch(case: Case, info: dict, materials: str) -> str | None:
     have = info.get("symmetry", "none")       # markers written before the keyword: full models
     if have != case.symmetry:
         return f"symmetry {have} instead of {case.symmetry}"
+    have = info.get("edges", "held")          # markers written before the keyword: held edges
+    if have != case.edges:
+        return f"edges {have} instead of {case.edges}"
     return None
 
 
@@ -645,7 +649,7 @@ def main(argv=None) -> int:
     root = args.out / (args.resolution if args.symmetry == "none"
                        else f"{args.resolution}_{args.symmetry}")
     cases = [Case(v, t, root / f"v{fmt(v)}_t{fmt(t)}", geometry["dx"], geometry["side"], geometry["diameter"],
-                  args.symmetry)
+                  args.symmetry, args.var.get("edges", "held"))
              for t in args.thicknesses for v in args.speeds]
     n = len(cases)
     print(f"run_matrix: {n} cases, resolution {args.resolution} (dx {fmt(geometry['dx'])} mm, plate "
