@@ -1,0 +1,181 @@
+"""analysis.references (the independent references) against numbers worked out by hand or given
+in the sources.
+
+The hand numbers below were computed with a pocket calculator from the printed equations, in
+their own units (cgs for the cratering equations: d in cm, V in km/s, depths in cm)."""
+import math
+
+import pytest
+
+from analysis.references import ballistic, crater_shape, hole, shock
+from analysis.references.materials import (A2024_T3, A6061_T6, STEINBERG_2024,
+                                           STEINBERG_6061_T6, Hugoniot)
+
+
+# --- Cour-Palais / Christiansen --------------------------------------------------------------
+
+def test_cour_palais_depth_by_hand_in_cgs():
+    # d = 0.1 cm, HB 95, rho 2.78 / 2.70 (study Table 1), C_t 5.05, V 3 km/s:
+    # 5.24 * 0.1^(19/18) = 0.46107; * 95^-0.25 = 0.14769; * sqrt(1.02963) = 0.14986;
+    # * (3/5.05)^(2/3) = 0.10589 cm
+    p = ballistic.cour_palais_crater_depth_cm(0.1, 3.0, 95.0, 2.78, 2.70, 5.05)
+    assert p == pytest.approx(0.10589, rel=1e-3)
+
+
+def test_cour_palais_units_are_cgs():
+    """The mm helper converts: a 1 mm sphere is d = 0.1 cm in the equation, and P_inf comes out
+    about one projectile diameter at 3-5 km/s (the well-known rule for Al on Al). Feeding mm
+    into the cgs equation would give 12 mm."""
+    p_mm = float(ballistic.crater_depth_mm(3.0, d_mm=1.0))
+    assert p_mm == pytest.approx(10.0 * ballistic.cour_palais_crater_depth_cm(
+        0.1, 3.0, 95.0, 2.785, 2.703, A6061_T6.bar_sound_speed_km_s), rel=1e-12)
+    assert 0.8 < p_mm < 1.3
+    # d^(19/18) scaling: ten times the diameter is 10^(19/18) = 11.36 times the depth
+    assert ballistic.crater_depth_mm(3.0, d_mm=10.0) / p_mm == pytest.approx(10 ** (19 / 18))
+
+
+def test_target_sound_speed_is_sqrt_e_over_rho():
+    # sqrt(68.9e9 / 2703) = 5048.7 m/s, VALIDATION.md: 5.05 km/s
+    assert A6061_T6.bar_sound_speed_km_s == pytest.approx(5.0487, abs=2e-4)
+
+
+def test_dense_projectile_is_refused():
+    with pytest.raises(ValueError, match="density exponent"):
+        ballistic.cour_palais_crater_depth_cm(0.1, 3.0, 95.0, 7.8, 2.7, 5.05)
+
+
+@pytest.mark.parametrize("thickness, v_validation", [(1.0, 1.1), (2.0, 3.2), (4.0, 9.1)])
+def test_ballistic_limits_of_validation_md(thickness, v_validation):
+    """VALIDATION.md: perforation limits of about 1.1, 3.2 and 9.1 km/s for 1, 2, 4 mm; and the
+    closed form of t = 1.8 P_inf, V = C_t (t / (1.8 A))^(3/2), A = P_inf at V = C_t (cm)."""
+    v = ballistic.ballistic_limit_speed_km_s(thickness)
+    assert v == pytest.approx(v_validation, abs=0.06)
+    a_cm = 5.24 * 0.1 ** (19 / 18) * 95 ** -0.25 * math.sqrt(2.785 / 2.703)
+    closed = A6061_T6.bar_sound_speed_km_s * (thickness / 10 / (1.8 * a_cm)) ** 1.5
+    assert v == pytest.approx(closed, rel=1e-9)
+    # at the limit speed the threshold thickness is the plate
+    assert ballistic.threshold_thickness_mm(v) == pytest.approx(thickness, rel=1e-9)
+
+
+@pytest.mark.parametrize("thickness, v, regime", [
+    (1.0, 3.0, "perforation"),       # t/P_inf = 1 / 1.06 = 0.94 < 1.8
+    (2.0, 3.0, "detached_spall"),    # 2 / 1.06 = 1.89: between 1.8 and 2.2
+    (4.0, 5.0, "incipient_spall"),   # 4 / 1.489 = 2.69: between 2.2 and 3.0
+    (4.0, 3.0, "none"),              # 4 / 1.06 = 3.77 > 3.0
+])
+def test_single_wall_regimes(thickness, v, regime):
+    assert ballistic.predicted_regime(thickness, v) == regime
+
+
+def test_rockwell_by_hand():
+    # 1.38 * 0.1^1.1 = 0.10961; * 95^-0.25 = 0.035111; * sqrt(2.78) = 0.058541;
+    # * 2.70^-0.167 = 0.049594; * 3^0.67 = 0.10354 cm
+    p = ballistic.rockwell_crater_depth_cm(0.1, 3.0, 95.0, 2.78, 2.70)
+    assert p == pytest.approx(0.10354, rel=1e-3)
+    # a cross-check: within 5 % of Cour-Palais over the study's speeds
+    for v in (1.0, 3.0, 5.0, 7.0, 10.0):
+        assert ballistic.rockwell_crater_depth_mm(v) == pytest.approx(
+            ballistic.crater_depth_mm(v), rel=0.05)
+
+
+def test_fish_summers_by_hand():
+    # m = 2.78 pi/6 0.1^3 = 1.4556e-3 g; m^0.352 = 0.10035; 3^0.875 = 2.6164;
+    # 2.78^(1/6) = 1.1858; t = 0.57 * 0.10035 * 2.6164 * 1.1858 = 0.17747 cm
+    m = ballistic.sphere_mass_g(1.0, 2.78)
+    assert m == pytest.approx(1.4556e-3, rel=1e-4)
+    assert ballistic.fish_summers_limit_thickness_cm(m, 3.0, 2.78) == pytest.approx(0.17747,
+                                                                                    rel=1e-3)
+
+
+# --- crater shape and hole -------------------------------------------------------------------
+
+def test_ridge_diameter_band():
+    # P = 1 mm: surface diameter 1/0.6 .. 1/0.5 = 1.667 .. 2; ridge 1.1 x 1.667 .. 1.3 x 2
+    assert crater_shape.surface_diameter_range_mm(1.0) == pytest.approx((1.6667, 2.0), rel=1e-4)
+    assert crater_shape.ridge_diameter_range_mm(1.0) == pytest.approx((1.8333, 2.6), rel=1e-4)
+
+
+def test_maiden_hole_diameter_by_hand():
+    # t = d = 1 mm, V = 3: 0.45 * 3 * 1 + 0.9 = 2.25 mm
+    assert hole.maiden_hole_diameter_mm(3.0, 1.0, 1.0) == pytest.approx(2.25)
+    # t/d = 0.5, V = 5, d = 2 mm: (0.45 * 5 * 0.5^(2/3) + 0.9) * 2 = (1.41741 + 0.9) * 2
+    assert hole.maiden_hole_diameter_mm(5.0, 1.0, 2.0) == pytest.approx(4.63482, rel=1e-5)
+
+
+@pytest.mark.parametrize("t, validity", [(0.3, "fit"), (0.5, "extrapolated"),
+                                         (1.0, "extrapolated"), (2.0, "outside")])
+def test_maiden_validity_range(t, validity):
+    assert hole.maiden_validity(t, 1.0) == validity
+
+
+def test_hole_bound():
+    assert hole.hole_diameter_bounds_mm(1.0, 1.5) == pytest.approx((1.0, 3.6))
+
+
+# --- shock physics ---------------------------------------------------------------------------
+
+def test_symmetric_impact_state_by_hand():
+    # 6061 at 5 km/s: up 2500, Us 5240 + 1.4 * 2500 = 8740, P = 2703 * 8740 * 2500 = 59.06 GPa
+    p, us, up = shock.symmetric_impact_state(5000.0, STEINBERG_6061_T6)
+    assert (up, us) == pytest.approx((2500.0, 8740.0))
+    assert p == pytest.approx(59.0606e9, rel=1e-5)
+
+
+def test_impedance_match():
+    # identical materials: up = V/2 exactly
+    p, up = shock.impedance_match(3000.0, STEINBERG_6061_T6, STEINBERG_6061_T6)
+    assert up == pytest.approx(1500.0, abs=1e-6)
+    # 2024 (the stiffer) on 6061: up in the target above V/2, equal pressures on both sides
+    p, up = shock.impedance_match(5000.0, STEINBERG_2024, STEINBERG_6061_T6)
+    u_p = 5000.0 - up
+    assert up > 2500.0
+    assert p == pytest.approx(2785 * (5328 + 1.338 * u_p) * u_p, rel=1e-9)
+    assert p == pytest.approx(2703 * (5240 + 1.4 * up) * up, rel=1e-9)
+
+
+def test_polynomial_state_is_the_linear_hugoniot_at_low_speed():
+    """The polynomial coefficients are the third-order expansion of the Steinberg Hugoniot
+    (NOTES.md section 4), so at 1 km/s (mu ~ 0.09) both give the same state within 0.5 %."""
+    rho0, c, s, g = 2703.0, 5240.0, 1.4, 1.97
+    c1 = rho0 * c**2
+    coefficients = (c1, c1 * (2 * s - 1 - g / 2), c1 * (s - 1) * (3 * s - 1 - g), g)
+    p_poly, us_poly, _ = shock.polynomial_symmetric_impact_state(1000.0, rho0, *coefficients)
+    p_lin, us_lin, _ = shock.symmetric_impact_state(1000.0, STEINBERG_6061_T6)
+    assert p_poly == pytest.approx(p_lin, rel=0.005)
+    assert us_poly == pytest.approx(us_lin, rel=0.005)
+
+
+def test_walsh_christian_temperature_weak_shock_limit():
+    """Entropy grows as the third power of the compression: a weak shock is an isentrope,
+    T = T0 exp(Gamma0 rho0 (V0 - V)) (Gamma rho constant). At 1 % compression: 298.98 K."""
+    material = Hugoniot("6061", 2703.0, 5240.0, 1.4, 1.97, 0.0, "test")
+    v = 0.99 / 2703.0
+    t = shock.walsh_christian_temperature(v, material, cv=896.0, t_room=293.15)
+    assert t == pytest.approx(293.15 * math.exp(1.97 * 0.01), abs=0.1)
+    assert shock.walsh_christian_temperature(1 / 2703.0 * (1 - 1e-9), material, 896.0) == \
+        pytest.approx(293.15, abs=1e-3)
+
+
+def test_elastic_precursor_by_hand():
+    # 6061: K = 2703 * 5240^2 = 74.218 GPa, G = 27.6 GPa;
+    # C_L = sqrt((74.218 + 36.8) e9 / 2703) = 6408.8 m/s
+    k = shock.bulk_modulus(STEINBERG_6061_T6)
+    assert k == pytest.approx(74.2179e9, rel=1e-5)
+    assert shock.longitudinal_wave_speed(k, 27.6e9, 2703.0) == pytest.approx(6408.8, abs=0.2)
+    # nu = (222.65 - 55.2) / (2 (222.65 + 27.6)) = 0.33459; HEL = 324.1 * 0.66541 / 0.33082
+    nu = shock.poisson_ratio(k, 27.6e9)
+    assert nu == pytest.approx(0.33459, abs=1e-4)
+    hel = shock.hugoniot_elastic_limit(A6061_T6.yield_strength, nu)
+    assert hel == pytest.approx(0.6519e9, rel=1e-3)
+    assert 0.6e9 <= hel <= 0.7e9            # VALIDATION.md: 6061-T6 about 0.6-0.7 GPa
+
+
+def test_poisson_ratio_of_known_moduli():
+    # nu = 0.25: K = 2 G (1 + nu) / (3 (1 - 2 nu)) = 5/3 G
+    assert shock.poisson_ratio(5.0 / 3.0, 1.0) == pytest.approx(0.25)
+    # nu = 1/3: HEL = 2 Y
+    assert shock.hugoniot_elastic_limit(1.0, 1.0 / 3.0) == pytest.approx(2.0)
+
+
+def test_spall_plane():
+    assert shock.spall_plane_distance_from_rear(16) == 16
