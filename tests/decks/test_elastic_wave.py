@@ -29,6 +29,7 @@ import math
 import numpy as np
 import pytest
 
+from analysis.references.shock import longitudinal_wave_speed
 from deckrun import run_deck, run_ok
 
 SPACING = 1.0e-4
@@ -50,7 +51,7 @@ MATERIALS = {
 
 def longitudinal_speed(name: str) -> float:
     rho0, shear, _, bulk = MATERIALS[name]
-    return math.sqrt((bulk + 4.0 * shear / 3.0) / rho0)
+    return longitudinal_wave_speed(bulk, shear, rho0)
 
 
 def write_elastic_material(directory, name: str) -> str:

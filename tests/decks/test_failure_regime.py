@@ -5,7 +5,8 @@ Independent references, computed here from published formulas, not from the code
 - Rankine-Hugoniot jump conditions of Steinberg's 6061-T6 Hugoniot (Us = C + S1 up) for the state;
 - Walsh & Christian (Phys. Rev. 97 (1955) 1544): the Hugoniot temperature integrated along the
   Hugoniot with constant c_v and Gamma rho = Gamma0 rho0,
-      c_v dT/dV + c_v T Gamma/V = 1/2 [P_H + (V0 - V) dP_H/dV],   T(V0) = T_room;
+      c_v dT/dV + c_v T Gamma/V = 1/2 [P_H + (V0 - V) dP_H/dV],   T(V0) = T_room
+  (analysis/references/shock.py, unit-tested against the weak-shock limit in analysis/tests);
 - the acoustic spall estimate (shared/reference/VALIDATION.md section 5): in a symmetric impact of
   a flyer of thickness f on a thicker target the release fans from the flyer's back and from the
   target's free rear face meet f in front of the rear face.
@@ -14,10 +15,10 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 
 from analysis.dumpio import iter_dump
+from analysis.references import shock
+from analysis.references.materials import Hugoniot
 from deckrun import run_ok
 
 RHO0, C0, S1, GAMMA0, CV, T_ROOM = 2703.0, 5240.0, 1.40, 1.97, 896.0, 293.15
@@ -46,21 +47,12 @@ end
 """
 
 
-def hugoniot_pressure(V):
-    """P_H(V) of Us = C0 + S1 up through (V0, 0)."""
-    eta = 1.0 - V * RHO0
-    return RHO0 * C0**2 * eta / (1.0 - S1 * eta) ** 2
+HUGONIOT = Hugoniot("Steinberg 6061-T6, a = 0", RHO0, C0, S1, GAMMA0, 0.0, "UCRL-MA-106439")
 
 
 def walsh_christian_temperature(V_end):
-    V0 = 1.0 / RHO0
-
-    def rhs(V, T):
-        h = 1e-7 * V0
-        dPdV = (hugoniot_pressure(V + h) - hugoniot_pressure(V - h)) / (2 * h)
-        return [(0.5 * (hugoniot_pressure(V) + (V0 - V) * dPdV) - CV * T[0] * GAMMA0 * RHO0) / CV]
-
-    return solve_ivp(rhs, (V0, V_end), [T_ROOM], rtol=1e-9, atol=1e-9).y[0, -1]
+    """Hugoniot temperature at specific volume V_end (analysis/references/shock.py)."""
+    return shock.walsh_christian_temperature(V_end, HUGONIOT, CV, T_ROOM)
 
 
 def planar_deck(material, V, target_layers, flyer_layers, time, every, pair_options=""):

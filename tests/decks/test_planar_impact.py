@@ -7,14 +7,17 @@ rho0 = 2703 kg/m^3, C = 5240 m/s, S1 = 1.40):
 The SPH run must reproduce P, Us and up within 3 %. The material is hydrodynamic (strength none),
 as the jump conditions are; the EOS is the Mie-Gruneisen one whose Hugoniot is that line.
 The polynomial (study) EOS is checked too, against the jump conditions solved for its own P(mu, E).
+The jump conditions are the functions of analysis/references/shock.py (also used by the validation
+report, doc/validation.md); they are unit-tested against hand values in analysis/tests.
 """
 from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.optimize import brentq
 
 from analysis.dumpio import iter_dump
+from analysis.references.materials import Hugoniot
+from analysis.references.shock import polynomial_symmetric_impact_state, symmetric_impact_state
 from deckrun import run_ok
 
 RHO0, C0, S1, GAMMA0, A = 2703.0, 5240.0, 1.40, 1.97, 0.48
@@ -43,24 +46,18 @@ end
 """
 
 
-def polynomial_pressure(mu, E):
-    """LS-DYNA *EOS_LINEAR_POLYNOMIAL with the study's 6061 coefficients (compression branch)."""
-    return 74.2e9 * mu + 60.5e9 * mu**2 + 36.5e9 * mu**3 + 1.96 * E
+STEINBERG_6061 = Hugoniot("Steinberg 6061-T6", RHO0, C0, S1, GAMMA0, A, "UCRL-MA-106439")
+STUDY_POLYNOMIAL = (74.2e9, 60.5e9, 36.5e9, 1.96)    # the study's 6061 C1, C2, C3 (Pa), C4
 
 
 def hugoniot_linear(V):
-    up = V / 2
-    Us = C0 + S1 * up
-    return RHO0 * Us * up, Us, up
+    """(P, Us, up): up = V/2, Us = C0 + S1 up, P = rho0 Us up."""
+    return symmetric_impact_state(V, STEINBERG_6061)
 
 
 def hugoniot_polynomial(V):
     """Jump conditions with the polynomial EOS: P(mu, E = rho0 up^2/2) = rho0 up^2 (1 + mu)/mu."""
-    up = V / 2
-    E = RHO0 * up**2 / 2
-    mu = brentq(lambda m: polynomial_pressure(m, E) - RHO0 * up**2 * (1 + m) / m, 1e-6, 3.0)
-    Us = up * (1 + mu) / mu
-    return RHO0 * Us * up, Us, up
+    return polynomial_symmetric_impact_state(V, RHO0, *STUDY_POLYNOMIAL)
 
 
 def deck(material, V):
