@@ -6,6 +6,7 @@
     cloud    debris-cloud velocities and a side view coloured by speed
     all      all of the above for one case
     matrix   all of the above for every case folder of a glob: table and trend plots
+    validate the answers of a run matrix against independent references: doc/validation.md
 
 A CASE is a folder with log.lammps and a dump (dump.sphere_plate or the only dump* file), or a
 dump file. Lengths on the command line are in metres (SI, as the deck); results are printed in
@@ -160,6 +161,19 @@ def build_parser() -> argparse.ArgumentParser:
     _crater_options(p)
     _witness_options(p)
     _cloud_options(p)
+    p = sub.add_parser("validate", help="a run matrix against independent references: report",
+                       description="Read <matrix_dir>/<resolution>/<case>/analysis/answers.json "
+                       "(scripts/run_matrix.py --analyse) and write the validation report "
+                       "(Markdown) and its plots validation_*.png: ballistic limit, crater depth "
+                       "and diameter, hole diameter, the study's gas-gun findings, planar shock "
+                       "references. The hand-written part of an existing report is kept.")
+    p.add_argument("matrix_dir", help="folder given to scripts/run_matrix.py --out")
+    p.add_argument("--resolution", default="quick", help="preset subfolder (default quick)")
+    p.add_argument("--out", default="doc/validation.md", help="report (default doc/validation.md)")
+    p.add_argument("--images", default="doc/images", help="folder of the plots (doc/images)")
+    p.add_argument("--planar", action="store_true",
+                   help="also run the planar deck tests of tests/decks (bin/sph-lmp and a built "
+                   "plugin needed; a few minutes on one core) and report their measured values")
     return parser
 
 
@@ -284,6 +298,16 @@ def _matrix(args) -> int:
     return 1 if failures else 0
 
 
+def _validate(args) -> int:
+    from analysis.validation import run_planar_decks, write_report
+    planar = None
+    if args.planar:
+        planar = run_planar_decks(Path(__file__).resolve().parents[1])
+    out = write_report(args.matrix_dir, args.out, args.images, args.resolution, planar)
+    print(f"validation report {out}, plots {Path(args.images) / 'validation_*.png'}")
+    return 1 if planar and planar[0] != 0 else 0
+
+
 COMMANDS = {"crater": _crater, "ejecta": _ejecta, "witness": _witness, "cloud": _cloud,
             "all": _all}
 
@@ -293,6 +317,8 @@ def main(argv=None) -> int:
     try:
         if args.command == "matrix":
             return _matrix(args)
+        if args.command == "validate":
+            return _validate(args)
         _print(args, COMMANDS[args.command](args))
     except (DumpFormatError, AnalysisError, OSError, ValueError) as err:
         _warn(args.command)

@@ -1,15 +1,18 @@
 """analysis.references (the independent references) against numbers worked out by hand or given
-in the sources.
+in the sources, and analysis.validation (the report) on a synthetic matrix.
 
 The hand numbers below were computed with a pocket calculator from the printed equations, in
 their own units (cgs for the cratering equations: d in cm, V in km/s, depths in cm)."""
+import json
 import math
 
 import pytest
 
+from analysis.cli import main
 from analysis.references import ballistic, crater_shape, hole, shock
 from analysis.references.materials import (A2024_T3, A6061_T6, STEINBERG_2024,
                                            STEINBERG_6061_T6, Hugoniot)
+from analysis.validation import HAND_BEGIN, HAND_END, read_cases, write_report
 
 
 # --- Cour-Palais / Christiansen --------------------------------------------------------------
@@ -179,3 +182,94 @@ def test_poisson_ratio_of_known_moduli():
 
 def test_spall_plane():
     assert shock.spall_plane_distance_from_rear(16) == 16
+
+
+# --- the report ------------------------------------------------------------------------------
+
+def _answers(name, perforated, hole_mm, rear_mg, depth=None, status=None, scar=1.0, crater=3.0):
+    a = {"case": name, "time_us": 4.0, "dx_mm": 0.125, "symmetry": "none",
+         "perforated": perforated, "hole_diameter_mm": hole_mm, "rear_ejecta_mass_mg": rear_mg,
+         "crater_diameter_mm": crater, "crater_depth_mm": depth, "rear_bulge_height_mm": 0.1,
+         "front_wp_largest_scar_mm": scar}
+    if status is not None:
+        a["crater_depth_status"] = status
+    return a
+
+
+def _matrix(tmp_path, cases):
+    for name, answers in cases.items():
+        folder = tmp_path / "m" / "quick" / name / "analysis"
+        folder.mkdir(parents=True)
+        (folder / "answers.json").write_text(json.dumps(answers))
+    return tmp_path / "m"
+
+
+def test_report_verdicts(tmp_path):
+    matrix = _matrix(tmp_path, {
+        # 1 mm at 3 km/s perforated (CP agrees); 2 mm at 5 km/s perforated (CP: t/t_perf 0.75)
+        "v3_t1": _answers("v3_t1", True, 2.2, 5.0, scar=0.8),
+        "v5_t2": _answers("v5_t2", True, 0.5, 2.0, scar=1.0),
+        # 4 mm at 1 km/s: depth 0.5 mm measured (P_inf 0.51); at 3 km/s an older answer: no status
+        "v1_t4": _answers("v1_t4", False, 0.0, 0.0, depth=0.5, status="measured", crater=1.1,
+                          scar=0.7),
+        "v3_t4": _answers("v3_t4", False, 0.0, 0.0, depth=3.0, scar=0.9),
+        # 4 mm at 10 km/s: not perforated, no rear ejecta (CP: perforation, margin 0.94)
+        "v10_t4": _answers("v10_t4", False, 0.0, 0.0, depth=None, status="no_floor", scar=1.4),
+    })
+    out = tmp_path / "doc" / "validation.md"
+    write_report(matrix, out, tmp_path / "doc" / "images")
+    text = out.read_text()
+    for name in ("ballistic_limit", "crater_depth", "crater_diameter", "hole_diameter",
+                 "hugoniot"):
+        assert (tmp_path / "doc" / "images" / f"validation_{name}.png").stat().st_size > 1000
+    assert "](images/validation_ballistic_limit.png)" in text
+    section1 = text[text.index("## 1."):text.index("## 2.")]
+    lines = {l.split("|")[1].strip(): l for l in section1.splitlines() if l.startswith("| v")}
+    # v3_t1: agrees (perforated both); v10_t4: not perforated at margin 0.94 -> within scatter
+    assert "| perforated | perforated |" in lines["v3_t1"]
+    assert "| perforated | no rear damage |" in lines["v10_t4"]
+    beyond = text[text.index("Beyond the scatter"):text.index("Within the scatter")]
+    within = text[text.index("Within the scatter"):]
+    assert "v10_t4: perforation disagrees, within the scatter" in within
+    # the study: the test did not perforate v5_t2, we did
+    assert "disagrees with the test" in beyond
+    # crater depth: the measured 0.5 mm agrees with 0.51, the status-less 3 mm is flagged as such
+    assert "crater depth, v1_t4" not in beyond
+    assert "no status (older analysis)" in text and "crater depth, v3_t4" in beyond
+    # a depth with a status other than measured is not used, and nothing prints NaN
+    assert "nan" not in text.lower()
+    # v5_t2's 0.5 mm hole is below the projectile diameter: outside the physical bound
+    assert "hole diameter, v5_t2: bound verdict outside the bound" in beyond
+
+
+def test_report_keeps_the_hand_written_part(tmp_path):
+    matrix = _matrix(tmp_path, {"v3_t1": _answers("v3_t1", True, 2.2, 5.0)})
+    out = tmp_path / "validation.md"
+    write_report(matrix, out, tmp_path / "images")
+    text = out.read_text()
+    assert HAND_BEGIN in text and "Nothing written yet" in text
+    mine = "## Why\n\nBecause the plate is 8 mm wide.\n"
+    out.write_text(text[:text.index(HAND_BEGIN) + len(HAND_BEGIN)] + "\n" + mine
+                   + text[text.index(HAND_END):])
+    write_report(matrix, out, tmp_path / "images")
+    again = out.read_text()
+    assert mine in again and "Nothing written yet" not in again
+    assert again.count(HAND_BEGIN) == 1
+
+
+def test_validate_command(tmp_path, capsys):
+    matrix = _matrix(tmp_path, {"v3_t1": _answers("v3_t1", True, 2.2, 5.0)})
+    out = tmp_path / "r" / "validation.md"
+    assert main(["validate", str(matrix), "--out", str(out), "--images",
+                 str(tmp_path / "r" / "img")]) == 0
+    assert out.exists() and "validation report" in capsys.readouterr().out
+    assert main(["validate", str(tmp_path / "nothing"), "--out", str(out)]) == 1
+    assert "answers.json" in capsys.readouterr().err
+
+
+def test_cases_from_folder_names(tmp_path):
+    matrix = _matrix(tmp_path, {"v5_t2": _answers("v5_t2", True, 0.5, 2.0),
+                                "v3_t1": _answers("v3_t1", True, 2.2, 5.0)})
+    cases = read_cases(matrix)
+    assert [(c.name, c.speed, c.thickness) for c in cases] == [("v3_t1", 3.0, 1.0),
+                                                               ("v5_t2", 5.0, 2.0)]
