@@ -434,15 +434,15 @@ def run_planar_decks(repo: Path, log=sys.stderr) -> tuple[int, list[str], str]:
 # --------------------------------------------------------------------------------------------
 # plots
 
-def _fig():
+def _fig(width: float = 6.4):
     from analysis.plotting import new_figure
-    figure = new_figure(6.4, 4.6)
+    figure = new_figure(width, 4.6)
     return figure, figure.subplots()
 
 
 def plot_ballistic(cases: list[Case], path: Path) -> Path:
     from analysis.plotting import save
-    figure, ax = _fig()
+    figure, ax = _fig(8.6)
     v = np.linspace(0.3, 11.0, 300)
     p = ballistic.crater_depth_mm(v)
     s = ballistic.COUR_PALAIS_SCATTER
@@ -471,7 +471,7 @@ def plot_ballistic(cases: list[Case], path: Path) -> Path:
     ax.set_title("Single-wall ballistic limit (Cour-Palais / Christiansen)")
     ax.set_ylim(0, 6)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return save(figure, path)
 
 
@@ -526,7 +526,7 @@ def plot_hole(cases: list[Case], path: Path) -> Path:
     from analysis.plotting import save
     figure, ax = _fig()
     d = PROJECTILE_DIAMETER_MM
-    v = np.linspace(0.3, 11.0, 300)
+    v = np.linspace(1.0, 11.0, 300)
     lo, hi = hole.hole_diameter_bounds_mm(d, ballistic.crater_depth_mm(v))
     ax.fill_between(v, np.full_like(v, lo), hi, color="grey", alpha=0.15,
                     label="bound d <= D_h <= 1.2 x 2 P_inf")
@@ -769,8 +769,9 @@ def write_report(matrix_dir: str | Path, out: str | Path = "doc/validation.md",
           "to include their measured values, or `scripts/test.sh -R 'planar|elastic|failure'`).\n")
     else:
         code, measured, summary = planar
-        w(f"\nRun for this report (`--planar`): {summary} (exit code {code}). Their printed "
-          "measured-against-reference lines:\n")
+        w(f"\nRun for this report (`--planar`): {summary} (exit code {code}), with the plugin "
+          "built from this checkout (its physics need not be the matrix's). Their printed "
+          "measured-against-reference lines (SI units: Pa, m/s, K):\n")
         w("```\n" + "\n".join(measured) + "\n```\n")
     w(f"![Hugoniots]({rel(plots['hugoniot'])})\n")
 
