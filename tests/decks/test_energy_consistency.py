@@ -1,15 +1,19 @@
-"""Density and energy of intact particles next to failed material stay consistent (the
-energy-consistency branch).
+"""Density and energy of intact particles next to failed material stay consistent.
 
-An intact particle whose velocity gradient leaves out its failed neighbours must also leave them
-out of its stress power: otherwise the pair work with debris that moves away from it (or towards
-it) changes its internal energy at constant density, and a compressed intact particle next to
-receding debris cools below its isentrope (T far below room temperature in the impacts).
+The stress power of an intact particle is summed over all its pairs, those with failed neighbours
+included. If its velocity gradient (its density) left those neighbours out while its stress does
+work in those pairs, the pair work with debris that moves away from it (or towards it) would change
+its internal energy at constant density: a compressed intact particle next to receding debris
+cooled below its isentrope (far below room temperature in the impacts), one next to debris pushed
+into it heated. So an intact particle without tension keeps its failed neighbours in its gradient
+(pair_style sph/impact, "No tension crosses a pair with a failed particle").
 
 Independent reference: the isentrope of the Mie-Gruneisen material with Gamma rho = Gamma0 rho0
 and constant c_v, T_s(rho) = T0 exp(Gamma0 (1 - rho0/rho)). With the velocities held, no
 artificial viscosity or artificial stress and no strength, the only work done on the intact
-particles is reversible pressure work, so each of them stays at T_s of its own density.
+particles is reversible pressure work, so each of them stays at T_s of its own density. The
+previous rule (failed neighbours always left out) fails it by -104.5 K (debris moving away) and
++135.7 K (debris moving in).
 """
 import math
 
