@@ -177,9 +177,12 @@ def limit_rows(cases: list[Case]) -> list[dict]:
         if inside:
             verdict = AGREES
         else:
-            # the +-30 % scatter in thickness is a factor 1.3^(3/2) in speed (t ~ V^(2/3))
-            f = (1.0 + ballistic.COUR_PALAIS_SCATTER) ** 1.5
-            verdict = WITHIN if lower < v_cp * f and v_cp / f <= upper else BEYOND
+            # a limit thickness within +-s of the equation's (t ~ V^(2/3), so V ~ t^(3/2)) is a
+            # limit speed between V (1 + s)^(-3/2) and V (1 - s)^(-3/2): the same test as the
+            # per-case margin t/t_perf in [1 - s, 1 + s]
+            s_ = ballistic.COUR_PALAIS_SCATTER
+            fastest, slowest = v_cp * (1.0 - s_) ** -1.5, v_cp * (1.0 + s_) ** -1.5
+            verdict = WITHIN if lower < fastest and slowest <= upper else BEYOND
         rows.append({"t (mm)": t,
                      "Cour-Palais perforation (km/s)": v_cp,
                      "detached spall (km/s)": ballistic.ballistic_limit_speed_km_s(t, "detached_spall"),
@@ -336,7 +339,10 @@ def study_rows(cases: list[Case]) -> list[dict]:
                     if len(sc) >= 2:
                         spreads.append(max(v for _, v in sc) / min(v for _, v in sc))
                 grows = all(b[1] > a[1] for a, b in zip(at10, at10[1:]))
-                clear = grows and (not spreads or ratio10 > max(spreads))
+                # a distinct 10 km/s effect: a growth with thickness at least 10 % beyond the
+                # largest spread over thickness at the lower speeds (the scars are counts of
+                # particles: a spread of a few % is one or two particles)
+                clear = grows and (not spreads or ratio10 > 1.1 * max(spreads))
                 evidence = ("largest front scar (mm) at 10 km/s, t = "
                             + ", ".join(f"{t:g}: {v:.2f}" for t, v in at10)
                             + f" (thickest/thinnest {ratio10:.2f})")
@@ -345,7 +351,10 @@ def study_rows(cases: list[Case]) -> list[dict]:
                                  f"{max(spreads):.2f}")
                 evidence += "; the peeling itself (Fig. 9) is not measured"
                 verdict = ("reproduced: the largest front ejecta grow with thickness at 10 km/s "
-                           "only" if clear else "**not reproduced** in the largest front scar")
+                           "only" if clear else
+                           "**not reproduced** in the largest front scar" + (
+                               " (it grows with thickness at 10 km/s, but no more than at the "
+                               "lower speeds)" if grows else ""))
         rows.append({"finding": finding.statement, "ours": evidence, "verdict": verdict})
     return rows
 
@@ -422,6 +431,9 @@ def run_planar_decks(repo: Path, log=sys.stderr) -> tuple[int, list[str], str]:
     command = ["nice", "-n", "19", sys.executable, "-m", "pytest", "-q", "-s",
                "-p", "no:cacheprovider"] + [str(repo / t) for t in PLANAR_TESTS]
     env = dict(os.environ, PYTHONPATH=str(repo))
+    # the decks run in temporary folders: a relative build folder would not be found from there
+    if env.get("SPH_IMPACT_BUILD_DIR"):
+        env["SPH_IMPACT_BUILD_DIR"] = str(Path(env["SPH_IMPACT_BUILD_DIR"]).resolve())
     print("analysis validate: running " + " ".join(PLANAR_TESTS), file=log)
     proc = subprocess.run(command, cwd=repo, env=env, capture_output=True, text=True)
     lines = proc.stdout.splitlines()

@@ -273,3 +273,32 @@ def test_cases_from_folder_names(tmp_path):
     cases = read_cases(matrix)
     assert [(c.name, c.speed, c.thickness) for c in cases] == [("v3_t1", 3.0, 1.0),
                                                                ("v5_t2", 5.0, 2.0)]
+
+
+def test_limit_speed_verdict_uses_the_same_thickness_scatter_as_the_case_margin():
+    # a 2 mm plate intact at 5 km/s and perforated at 7 km/s: the equation's limit is 3.22 km/s.
+    # At 5 km/s t/t_perf = 2 / (1.8 P_inf(5)) = 0.746, inside +-30 % of 1, so the bracket (5, 7]
+    # is a disagreement within the scatter too: (1 - 0.3)^(-3/2) x 3.22 = 5.50 km/s > 5
+    from analysis.validation import WITHIN, Case, limit_rows
+    cases = [Case("v5_t2", 5.0, 2.0, {"perforated": False}),
+             Case("v7_t2", 7.0, 2.0, {"perforated": True})]
+    (row,) = limit_rows(cases)
+    assert row["ours: limit in (km/s)"] == "(5, 7]"
+    assert row["verdict"] == WITHIN
+
+
+@pytest.mark.parametrize("scars10, reproduced", [((1.35, 1.38, 1.45), False),
+                                                 ((1.2, 1.6, 2.0), True)])
+def test_front_dispersal_at_10_kms_needs_a_growth_beyond_the_lower_speeds(tmp_path, scars10,
+                                                                          reproduced):
+    # at 3 km/s the largest front scar grows with thickness by x1.08; at 10 km/s x1.07 is no
+    # distinct effect, x1.67 is
+    cases = {}
+    for t, s3, s10 in zip((1, 2, 4), (0.84, 0.88, 0.91), scars10):
+        cases[f"v3_t{t}"] = _answers(f"v3_t{t}", t == 1, 2.0 if t == 1 else 0.0, 1.0, scar=s3)
+        cases[f"v10_t{t}"] = _answers(f"v10_t{t}", t < 4, 4.0 if t < 4 else 0.0, 5.0, scar=s10)
+    out = tmp_path / "doc" / "validation.md"
+    write_report(_matrix(tmp_path, cases), out, tmp_path / "doc" / "images")
+    row = next(l for l in out.read_text().splitlines() if l.startswith("| at 10 km/s"))
+    assert ("reproduced: the largest front ejecta grow" in row) == reproduced
+    assert ("**not reproduced**" in row) == (not reproduced)
