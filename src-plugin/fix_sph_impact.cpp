@@ -308,17 +308,13 @@ void FixSPHImpact::update_derived_state()
       for (int k = 0; k < 6; k++) s[Column::S + k] = 0.0;
     }
     s[Column::SOUND] = sqrt(eos.sound_speed * eos.sound_speed + 4.0 * shear / (3.0 * s[Column::RHO]));
-    if (damage) {
-      double sigma[6];
-      for (int k = 0; k < 6; k++) sigma[k] = s[Column::S + k] - (k < 3 ? s[Column::PRESSURE] : 0.0);
-      s[Column::NO_TENSION] = hasNoTension(sigma) ? 1.0 : 0.0;
-    }
+    // the Cauchy stress S - P I, for the failure flag and the artificial stress
+    double sigma[6];
+    for (int k = 0; k < 6; k++) sigma[k] = s[Column::S + k] - (k < 3 ? s[Column::PRESSURE] : 0.0);
+    if (damage) s[Column::NO_TENSION] = hasNoTension(sigma) ? 1.0 : 0.0;
     const double epsilon = pair->artificial_stress_epsilon();
-    if (epsilon > 0.0) {
-      Eigen::Matrix3d sigma = fromVoigt(&s[Column::S]);
-      sigma.diagonal().array() -= s[Column::PRESSURE];
-      toVoigt(artificialStress(sigma, s[Column::RHO], epsilon), &s[Column::RSTRESS]);
-    }
+    if (epsilon > 0.0)
+      toVoigt(artificialStress(fromVoigt(sigma), s[Column::RHO], epsilon), &s[Column::RSTRESS]);
   }
   forward_mode = FORWARD_STATE;
   comm->forward_comm(this);

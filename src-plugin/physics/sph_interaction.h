@@ -121,17 +121,24 @@ inline void toVoigt(const Eigen::Matrix3d &m, double *v)
   v[5] = 0.5 * (m(1, 2) + m(2, 1));
 }
 
-// The compressive part of a symmetric tensor (Voigt order xx yy zz xy xz yz): the tensor with its
-// positive principal values set to zero, Q min(lambda, 0) Q^T. A tensor whose negative is positive
-// definite (Sylvester's criterion) is all compression and is returned unchanged without the
-// eigen decomposition.
-inline void compressivePart(const double *v, double *out)
+// True when a symmetric tensor (Voigt order xx yy zz xy xz yz) is negative definite: its negative
+// is positive definite (Sylvester's criterion on the leading minors), all compression. Decides
+// most particles without an eigen decomposition.
+inline bool isNegativeDefinite(const double *v)
 {
   const double m11 = -v[0], m22 = -v[1], m33 = -v[2], m12 = -v[3], m13 = -v[4], m23 = -v[5];
   const double minor2 = m11 * m22 - m12 * m12;
   const double det = m11 * (m22 * m33 - m23 * m23) - m12 * (m12 * m33 - m23 * m13) +
       m13 * (m12 * m23 - m22 * m13);
-  if (m11 > 0.0 && minor2 > 0.0 && det > 0.0) {
+  return m11 > 0.0 && minor2 > 0.0 && det > 0.0;
+}
+
+// The compressive part of a symmetric tensor (Voigt order xx yy zz xy xz yz): the tensor with its
+// positive principal values set to zero, Q min(lambda, 0) Q^T. A negative definite tensor is all
+// compression and is returned unchanged without the eigen decomposition.
+inline void compressivePart(const double *v, double *out)
+{
+  if (isNegativeDefinite(v)) {
     for (int k = 0; k < 6; ++k) out[k] = v[k];
     return;
   }
@@ -142,16 +149,11 @@ inline void compressivePart(const double *v, double *out)
 }
 
 // Failure (fix sph/damage): true when sigma (Voigt, xx yy zz xy xz yz) has no tensile principal
-// value (all eigenvalues <= 0). A negative definite sigma (Sylvester's criterion on -sigma) is
-// decided without the eigen decomposition.
+// value (all eigenvalues <= 0). A negative definite sigma is decided without the eigen
+// decomposition.
 inline bool hasNoTension(const double *sigma)
 {
-  const double m11 = -sigma[0], m22 = -sigma[1], m33 = -sigma[2], m12 = -sigma[3], m13 = -sigma[4],
-               m23 = -sigma[5];
-  const double minor2 = m11 * m22 - m12 * m12;
-  const double det = m11 * (m22 * m33 - m23 * m23) - m12 * (m12 * m33 - m23 * m13) +
-      m13 * (m12 * m23 - m22 * m13);
-  if (m11 > 0.0 && minor2 > 0.0 && det > 0.0) return true;
+  if (isNegativeDefinite(sigma)) return true;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal;
   principal.computeDirect(fromVoigt(sigma), Eigen::EigenvaluesOnly);
   return principal.eigenvalues().maxCoeff() <= 0.0;

@@ -104,6 +104,14 @@ TEST(ArtificialStress, ShortcutAgreesWithEigenDecompositionOnRandomStresses)
 
 // --- no tension across a failed pair (issue 11) ---------------------------------------------
 
+// a random symmetric stress about a mean of -0.5 GPa (entries up to 1 GPa): about half of them
+// have a tensile principal stress (std::rand, seeded by the test)
+static Eigen::Matrix3d randomStress()
+{
+  const Eigen::Matrix3d a = Eigen::Matrix3d::Random() * 1.0e9;
+  return 0.5 * (a + a.transpose()) - 0.5e9 * Eigen::Matrix3d::Identity();
+}
+
 TEST(CompressivePart, DropsExactlyThePositivePrincipalStresses)
 {
   // random symmetric tensors, half of them with tension: the result has the eigenvectors of the
@@ -111,8 +119,7 @@ TEST(CompressivePart, DropsExactlyThePositivePrincipalStresses)
   std::srand(777);
   int unchanged = 0, clipped = 0;
   for (int n = 0; n < 2000; ++n) {
-    Eigen::Matrix3d a = Eigen::Matrix3d::Random() * 1.0e9;
-    Eigen::Matrix3d sigma = 0.5 * (a + a.transpose()) - 0.5e9 * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d sigma = randomStress();
     double v[6], c[6];
     toVoigt(sigma, v);
     compressivePart(v, c);
@@ -144,8 +151,7 @@ TEST(HasNoTension, AgreesWithTheLargestPrincipalStress)
   std::srand(4242);
   int compressed = 0, tensile = 0;
   for (int n = 0; n < 4000; ++n) {
-    Eigen::Matrix3d a = Eigen::Matrix3d::Random() * 1.0e9;
-    Eigen::Matrix3d sigma = 0.5 * (a + a.transpose()) - 0.5e9 * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d sigma = randomStress();
     double v[6];
     toVoigt(sigma, v);
     const double lambda_max = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sigma).eigenvalues().maxCoeff();
