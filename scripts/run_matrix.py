@@ -453,16 +453,24 @@ def analyse(case: Case, dry_run: bool) -> str:
         return "analysis up to date"
     if dry_run:
         return "would analyse"
+    text, error = run_analysis(folder, ["all", str(folder), "--out", str(out), "--json"])
+    if text is None:
+        return f"analysis FAILED ({error}; {out / 'error.txt'})"
+    answers.write_text(text)
+    return f"analysed -> {answers}"
+
+
+def run_analysis(folder: Path, argv: list[str]) -> tuple[str | None, str]:
+    """`python3 -m analysis <argv>` with the repository on PYTHONPATH: (its stdout, "") on
+    success, else (None, its last stderr line), with its whole output in <folder>/analysis/error.txt."""
+    out = folder / "analysis"
     out.mkdir(exist_ok=True)
     env = dict(os.environ, PYTHONPATH=str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    proc = subprocess.run([PYTHON, "-m", "analysis", "all", str(folder), "--out", str(out), "--json"],
-                          env=env, capture_output=True, text=True)
+    proc = subprocess.run([PYTHON, "-m", "analysis", *argv], env=env, capture_output=True, text=True)
     if proc.returncode != 0:
         (out / "error.txt").write_text(proc.stdout + proc.stderr)
-        message = (proc.stderr.strip().splitlines() or ["?"])[-1]
-        return f"analysis FAILED ({message}; {out / 'error.txt'})"
-    answers.write_text(proc.stdout)
-    return f"analysed -> {answers}"
+        return None, (proc.stderr.strip().splitlines() or ["?"])[-1]
+    return proc.stdout, ""
 
 
 READOUT = "readout.json"
@@ -483,16 +491,12 @@ def readout(case: Case, args) -> dict | None:
                 return cached
         except ValueError:
             pass
-    out.mkdir(exist_ok=True)
-    env = dict(os.environ, PYTHONPATH=str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    proc = subprocess.run([PYTHON, "-m", "analysis", "readout", str(folder), "--json",
-                           "--window", repr(args.window), "--tolerance", repr(args.converge)],
-                          env=env, capture_output=True, text=True)
-    if proc.returncode != 0:
-        (out / "error.txt").write_text(proc.stdout + proc.stderr)
+    text, _ = run_analysis(folder, ["readout", str(folder), "--json", "--window", repr(args.window),
+                                    "--tolerance", repr(args.converge)])
+    if text is None:
         return None
-    path.write_text(proc.stdout)
-    result = json.loads(proc.stdout)
+    path.write_text(text)
+    result = json.loads(text)
     record = load_record(folder)
     brief = {k: v for k, v in result.items() if k != "quantities"}
     brief["trends_per_us"] = {n: q["trend_per_us"] for n, q in result["quantities"].items()}
