@@ -452,8 +452,18 @@ def _fig(width: float = 6.4):
     return figure, figure.subplots()
 
 
-def plot_ballistic(cases: list[Case], path: Path) -> Path:
+def _finish(figure, ax, path: Path, xlabel: str, ylabel: str, title: str, **legend) -> Path:
+    """Axis labels, title, grid and legend (keywords of ax.legend) of a report plot; saves it."""
     from analysis.plotting import save
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(**legend)
+    return save(figure, path)
+
+
+def plot_ballistic(cases: list[Case], path: Path) -> Path:
     figure, ax = _fig(8.6)
     v = np.linspace(0.3, 11.0, 300)
     p = ballistic.crater_depth_mm(v)
@@ -478,17 +488,14 @@ def plot_ballistic(cases: list[Case], path: Path) -> Path:
         ax.plot([c.speed], [c.thickness], marker, mfc=face, mec="k", ms=8, ls="none",
                 label=None if regime in shown else label)
         shown.add(regime)
-    ax.set_xlabel("impact speed V (km/s)")
-    ax.set_ylabel("plate thickness t (mm)")
-    ax.set_title("Single-wall ballistic limit (Cour-Palais / Christiansen)")
     ax.set_ylim(0, 6)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    return save(figure, path)
+    return _finish(figure, ax, path, "impact speed V (km/s)",
+                   "plate thickness t (mm)",
+                   "Single-wall ballistic limit (Cour-Palais / Christiansen)",
+                   fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
 
 
 def plot_crater_depth(rows: list[dict], thickness: float, path: Path) -> Path:
-    from analysis.plotting import save
     figure, ax = _fig()
     v = np.linspace(0.3, 11.0, 300)
     p = ballistic.crater_depth_mm(v)
@@ -506,16 +513,12 @@ def plot_crater_depth(rows: list[dict], thickness: float, path: Path) -> Path:
         ax.plot(*zip(*unverified), "o", mfc="none", color="k",
                 label=f"ours, t = {thickness:g} mm (no depth status)")
     ax.axhline(thickness, color="grey", lw=0.8, ls=":", label="plate thickness")
-    ax.set_xlabel("impact speed V (km/s)")
-    ax.set_ylabel("front crater depth (mm)")
-    ax.set_title("Crater depth against Cour-Palais (semi-infinite target)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return save(figure, path)
+    return _finish(figure, ax, path, "impact speed V (km/s)",
+                   "front crater depth (mm)",
+                   "Crater depth against Cour-Palais (semi-infinite target)", fontsize=8)
 
 
 def plot_crater_diameter(cases: list[Case], path: Path) -> Path:
-    from analysis.plotting import save
     figure, ax = _fig()
     v = np.linspace(0.3, 11.0, 300)
     band = np.array([crater_shape.ridge_diameter_range_mm(p) for p in ballistic.crater_depth_mm(v)])
@@ -526,16 +529,12 @@ def plot_crater_diameter(cases: list[Case], path: Path) -> Path:
                if c.thickness == t and c.get("crater_diameter_mm") is not None]
         if pts:
             ax.plot(*zip(*sorted(pts)), "o-", color=f"C{k + 1}", label=f"ours, t = {t:g} mm")
-    ax.set_xlabel("impact speed V (km/s)")
-    ax.set_ylabel("front crater diameter, ridge to ridge (mm)")
-    ax.set_title("Crater diameter against the ridge estimate")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return save(figure, path)
+    return _finish(figure, ax, path, "impact speed V (km/s)",
+                   "front crater diameter, ridge to ridge (mm)",
+                   "Crater diameter against the ridge estimate", fontsize=8)
 
 
 def plot_hole(cases: list[Case], path: Path) -> Path:
-    from analysis.plotting import save
     figure, ax = _fig()
     d = PROJECTILE_DIAMETER_MM
     v = np.linspace(1.0, 11.0, 300)
@@ -551,16 +550,12 @@ def plot_hole(cases: list[Case], path: Path) -> Path:
         if pts:
             ax.plot(*zip(*sorted(pts)), "o-" if t == thin else "s:", color=f"C{k + 1}",
                     label=f"ours, t = {t:g} mm")
-    ax.set_xlabel("impact speed V (km/s)")
-    ax.set_ylabel("hole diameter D_h (mm)")
-    ax.set_title("Hole diameter of the perforated plates")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left")
-    return save(figure, path)
+    return _finish(figure, ax, path, "impact speed V (km/s)",
+                   "hole diameter D_h (mm)",
+                   "Hole diameter of the perforated plates", fontsize=7, loc="upper left")
 
 
 def plot_hugoniot(path: Path) -> Path:
-    from analysis.plotting import save
     figure, ax = _fig()
     up = np.linspace(0.0, 6000.0, 200)
     for material, style in ((STEINBERG_6061_T6, "-"), (STEINBERG_2024, "--")):
@@ -577,12 +572,10 @@ def plot_hugoniot(path: Path) -> Path:
         ax.annotate(f"{v / 1000:g} km/s", (u / 1000, p / 1e9), fontsize=7,
                     xytext=(4, -10), textcoords="offset points")
     ax.axhline(125.0, color="grey", lw=0.8, ls=":", label="shock melting begins ~125 GPa (MEMORY)")
-    ax.set_xlabel("particle velocity up (km/s)")
-    ax.set_ylabel("shock pressure P (GPa)")
-    ax.set_title("Hugoniots (Steinberg); triangles: 2024 sphere on 6061 plate")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left")
-    return save(figure, path)
+    return _finish(figure, ax, path, "particle velocity up (km/s)",
+                   "shock pressure P (GPa)",
+                   "Hugoniots (Steinberg); triangles: 2024 sphere on 6061 plate",
+                   fontsize=7, loc="upper left")
 
 
 # --------------------------------------------------------------------------------------------
