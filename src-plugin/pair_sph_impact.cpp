@@ -65,6 +65,9 @@ PairSPHImpact::~PairSPHImpact()
     memory->destroy(setflag);
     memory->destroy(cutsq);
   }
+  memory->destroy(candidate_first);
+  memory->destroy(candidate_j);
+  memory->destroy(h_listed);
 }
 
 void PairSPHImpact::allocate()
@@ -473,6 +476,9 @@ void PairSPHImpact::compute(int eflag, int vflag)
     }
   };
 
+  // the neighbours to visit: the gradient pass's candidates when they hold, else the whole list
+  const bool use_candidates = candidates_valid();
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     double Ai[6];
@@ -491,10 +497,13 @@ void PairSPHImpact::compute(int eflag, int vflag)
       }
     }
 
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const int *jlist = use_candidates ? &candidate_j[candidate_first[ii]] : firstneigh[i];
+    const int jnum = use_candidates ? candidate_first[ii + 1] - candidate_first[ii] : numneigh[i];
+    const double hi = side_i.h;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+      // beyond the support: skip before gathering j's state (force_term tests it exactly)
+      if (!may_be_in_support(side_i.x, atom->x[j], hi, state[j][Column::H], 1.0)) continue;
       double Aj[6];
       ForceSide side_j;
       force_side(j, rmass ? rmass[j] : mass[type[j]], damage, Aj, side_j);
@@ -622,6 +631,18 @@ void PairSPHImpact::compute_velocity_gradient()
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
+  // room for the candidates of this step (grown, never shrunk: no allocation in most steps)
+  if (inum + 1 > max_first) {
+    max_first = atom->nmax + 1;
+    memory->grow(candidate_first, max_first, "pair:candidate_first");
+  }
+  if (nall > max_h_listed) {
+    max_h_listed = atom->nmax;
+    memory->grow(h_listed, max_h_listed, "pair:h_listed");
+  }
+  int ncandidates = 0;
+  const double candidate_factor = 1.0 + CANDIDATE_MARGIN;
+
   auto side = [&](int i) {
     GradientSide s;
     s.x = x[i];
@@ -658,9 +679,16 @@ void PairSPHImpact::compute_velocity_gradient()
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    candidate_first[ii] = ncandidates;
+    if (ncandidates + jnum > max_candidates) {
+      max_candidates = static_cast<int>(1.25 * (ncandidates + jnum)) + 1024;
+      memory->grow(candidate_j, max_candidates, "pair:candidate_j");
+    }
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double *sj = state[j];
+      if (!may_be_in_support(side_i.x, x[j], side_i.h, sj[Column::H], candidate_factor)) continue;
+      candidate_j[ncandidates++] = j;
       const GradientSide side_j = side(j);
       if (!gradient_term(side_i, side_j, t)) continue;
       add_gradient(si, t.wa, t.Vb, t.vg, t.xg, t.excluded_a, nullptr);
@@ -675,10 +703,42 @@ void PairSPHImpact::compute_velocity_gradient()
     }
   }
 
+  candidate_first[inum] = ncandidates;
+  for (int i = 0; i < nall; i++) h_listed[i] = state[i][Column::H];
+  listed_step = update->ntimestep;
+  listed_build = neighbor->lastcall;
+  listed_nall = nall;
+
   // L and the neighbour counts [, LV and M]
   reverse_first = Column::L;
   reverse_count = (correction || damage) ? Column::NCOLUMNS - Column::L : Column::LV - Column::L;
   comm->reverse_comm(this);
+}
+
+/* ----------------------------------------------------------------------
+   the gradient pass's candidates serve the force pass of the same step, on the same neighbour
+   list and atoms, if no atom's h grew by more than half the margin since (the other half absorbs
+   rounding): a pair within the support 2 (h_i' + h_j')/2 then was within the candidates' reach
+   (1 + margin) 2 (h_i + h_j)/2. A force evaluation without a gradient pass before it (a run's
+   setup calls both; other callers of compute() may not) walks the whole list.
+------------------------------------------------------------------------- */
+
+bool PairSPHImpact::candidates_valid() const
+{
+  if (listed_step != update->ntimestep || listed_build != neighbor->lastcall) return false;
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall != listed_nall || list->inum + 1 > max_first) return false;
+  const double grow = 1.0 + 0.5 * CANDIDATE_MARGIN;
+  double **state = fix->state;
+  for (int i = 0; i < nall; i++)
+    if (state[i][Column::H] > grow * h_listed[i]) return false;
+  return true;
+}
+
+double PairSPHImpact::memory_usage()
+{
+  return (double) max_first * sizeof(int) + (double) max_candidates * sizeof(int) +
+      (double) max_h_listed * sizeof(double);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -40,6 +40,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   double init_one(int, int) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
 
   // the material of each atom type, for fix sph/impact
   const Material &material_of_type(int itype) const { return materials[type_material[itype]]; }
@@ -76,6 +77,15 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     const double dWdr = kernel.dWdr(r, hij);
     for (int a = 0; a < 3; a++) g[a] = dWdr * xij[a] / r;
     return true;
+  }
+
+  // Can j be within factor x the support of i? The cheap test that comes first in both passes.
+  static inline bool may_be_in_support(const double *xi, const double *xj, double hi, double hj,
+                                       double factor)
+  {
+    const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+    const double rc = factor * Kernel::support * 0.5 * (hi + hj);
+    return dx * dx + dy * dy + dz * dz < rc * rc;
   }
 
   // initial particle spacing (m/rho0)^(1/3) of atom i of mass m, for the artificial stress;
@@ -125,6 +135,21 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   void add_gradient(double *s, double w, double V, const double *vg, const double *xg, bool excluded,
                     const Reflection *mirror) const;
   int pair_images(const double *xi, const double *xj, double rc, Reflection *images) const;
+
+  // The interacting pairs of the step (found once, by the gradient pass, and reused by the force
+  // pass): for each atom of the neighbour list, in list order, the neighbours within the support
+  // enlarged by CANDIDATE_MARGIN, since h changes between the passes (the state update). The force
+  // pass uses them when the neighbour list and the step are those they were found in and no
+  // atom's h grew by more than the margin since; otherwise it walks the whole neighbour list. The
+  // pairs it evaluates, and their order, are the same either way.
+  static constexpr double CANDIDATE_MARGIN = 0.02;
+  int *candidate_first = nullptr;    // per ilist index ii: the first of i's candidates (inum + 1)
+  int *candidate_j = nullptr;        // the candidates' atom indices
+  double *h_listed = nullptr;        // h of each atom (owned and ghost) when the candidates were found
+  int max_first = 0, max_candidates = 0, max_h_listed = 0;
+  LAMMPS_NS::bigint listed_step = -1, listed_build = -1;
+  int listed_nall = -1;
+  bool candidates_valid() const;
 
   void allocate();
   std::vector<Material> read_material_file(const std::string &file);
