@@ -68,6 +68,21 @@ PairSPHImpact::~PairSPHImpact()
   memory->destroy(candidate_first);
   memory->destroy(candidate_j);
   memory->destroy(h_listed);
+  memory->sfree(rows);
+  memory->sfree(A_compressive);
+}
+
+// rows for nall atoms (at least atom->nmax: grown with the atom arrays, not every step); their
+// content is refilled by each pass
+void PairSPHImpact::grow_rows(int nall)
+{
+  if (nall <= max_rows) return;
+  max_rows = std::max(nall, atom->nmax);
+  memory->sfree(rows);
+  memory->sfree(A_compressive);
+  rows = static_cast<PairRow *>(memory->smalloc(sizeof(PairRow) * max_rows, "pair:rows"));
+  A_compressive = static_cast<double(*)[6]>(
+      memory->smalloc(sizeof(double[6]) * max_rows, "pair:A_compressive"));
 }
 
 void PairSPHImpact::allocate()
@@ -308,7 +323,26 @@ inline double PairSPHImpact::initial_spacing(int i, double m) const
    itself) across a symmetry plane.
 ------------------------------------------------------------------------- */
 
-__attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &a, const ForceSide &b, ForceTerm &t) const
+// the compressive part of a side's A: cached in the atom's row for the rest of the pass (its first
+// pair with a failed particle computes it), or in the side itself for an image
+inline const double *PairSPHImpact::ForceSide::compressive(PairSPHImpact &pair)
+{
+  if (row) {
+    double *cache = pair.A_compressive[index];
+    if (!row->have_compressive) {
+      compressivePart(A, cache);
+      row->have_compressive = 1;
+    }
+    return cache;
+  }
+  if (!have_compressive) {
+    compressivePart(A, A_compressive);
+    have_compressive = true;
+  }
+  return A_compressive;
+}
+
+__attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &a, ForceSide &b, ForceTerm &t)
 {
   double xij[3], r2, r, hij, g[3];
   if (!pair_in_support(a.x, b.x, a.h, b.h, xij, r2, r, hij, g)) return false;
@@ -321,15 +355,9 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
   // no tension crosses a pair with a failed particle: compressive parts only, no R
   const bool failed_pair = a.failed || b.failed;
   const double *Aa = a.A, *Ab = b.A;
-  double Ab_compressive[6];
   if (failed_pair) {
-    if (!a.have_compressive) {
-      compressivePart(a.A, a.A_compressive);
-      a.have_compressive = true;
-    }
-    Aa = a.A_compressive;
-    compressivePart(b.A, Ab_compressive);
-    Ab = Ab_compressive;
+    Aa = a.compressive(*this);
+    Ab = b.compressive(*this);
   }
   // R is exactly zero for a particle without tension (most of them), and then so is its term:
   // skipping it saves two kernel evaluations per pair
@@ -368,24 +396,22 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
   return true;
 }
 
-// the side of atom i in the force pass: A = sigma/rho^2 into the caller's buffer
-__attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, double m, const FixSPHDamage *damage, double *A, ForceSide &side) const
+// the side of atom i in the force pass, from its row
+__attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, ForceSide &side)
 {
-  const double *s = fix->state[i];
-  const double inv_rho2 = 1.0 / (s[Column::RHO] * s[Column::RHO]);
-  for (int k = 0; k < 6; k++) A[k] = s[Column::S + k] * inv_rho2;
-  for (int k = 0; k < 3; k++) A[k] -= s[Column::PRESSURE] * inv_rho2;
+  PairRow &row = rows[i];
   side.x = atom->x[i];
-  side.v = &s[Column::VEST];
-  side.A = A;
-  side.R = &s[Column::RSTRESS];
-  side.m = m;
-  side.rho = s[Column::RHO];
-  side.c = s[Column::SOUND];
-  side.h = s[Column::H];
+  side.v = row.v;
+  side.A = row.A;
+  side.R = row.R;
+  side.m = row.m;
+  side.rho = row.rho;
+  side.c = row.c;
+  side.h = row.h;
   side.index = i;
-  side.failed = damage && damage->failed(i);
-  side.zero_r = isZeroTensor(side.R);
+  side.failed = row.failed;
+  side.zero_r = row.zero_r;
+  side.row = &row;
   side.have_compressive = false;
 }
 
@@ -402,6 +428,7 @@ void PairSPHImpact::mirror_side(const ForceSide &s, const Reflection &mirror, Mi
   image.v = buf.v;
   image.A = buf.A;
   image.R = buf.R;
+  image.row = nullptr;
   image.have_compressive = false;
 }
 
@@ -456,15 +483,15 @@ void PairSPHImpact::compute(int eflag, int vflag)
   const double rc_max = fix->cutoff();
   Reflection images[MAX_IMAGES];
 
-  // adds a term to a particle's sums, its vectors reflected back from an image if mirror is given
-  auto add_term = [&](int i, const double *force, double de, double vsig, const double *xsph_sum,
-                      const Reflection *mirror) {
+  // adds a term to a particle's force fi and sums si, its vectors reflected back from an image if
+  // mirror is given
+  auto add_term = [&](double *fi, double *si, const double *force, double de, double vsig,
+                      const double *xsph_sum, const Reflection *mirror) {
     double fr[3] = {force[0], force[1], force[2]}, xr[3] = {0.0, 0.0, 0.0};
     if (mirror) mirror->vector(force, fr);
-    double *si = state[i];
-    f[i][0] += fr[0];
-    f[i][1] += fr[1];
-    f[i][2] += fr[2];
+    fi[0] += fr[0];
+    fi[1] += fr[1];
+    fi[2] += fr[2];
     si[Column::DE_PAIR] += de;
     if (vsig > si[Column::VSIG]) si[Column::VSIG] = vsig;
     if (xsph) {
@@ -479,12 +506,37 @@ void PairSPHImpact::compute(int eflag, int vflag)
   // the neighbours to visit: the gradient pass's candidates when they hold, else the whole list
   const bool use_candidates = candidates_valid();
 
+  // the rows of owned and ghost atoms: A = sigma/rho^2 once per atom
+  grow_rows(nall);
+  for (int i = 0; i < nall; i++) {
+    const double *s = state[i];
+    PairRow &row = rows[i];
+    const double inv_rho2 = 1.0 / (s[Column::RHO] * s[Column::RHO]);
+    for (int k = 0; k < 6; k++) row.A[k] = s[Column::S + k] * inv_rho2;
+    for (int k = 0; k < 3; k++) row.A[k] -= s[Column::PRESSURE] * inv_rho2;
+    for (int a = 0; a < 3; a++) row.v[a] = s[Column::VEST + a];
+    for (int k = 0; k < 6; k++) row.R[k] = s[Column::RSTRESS + k];
+    row.m = rmass ? rmass[i] : mass[type[i]];
+    row.rho = s[Column::RHO];
+    row.c = s[Column::SOUND];
+    row.h = s[Column::H];
+    row.failed = damage && damage->failed(i);
+    row.zero_r = isZeroTensor(row.R);
+    row.have_compressive = 0;
+  }
+  double **x = atom->x;
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    double Ai[6];
     ForceSide side_i;
-    force_side(i, rmass ? rmass[i] : mass[type[i]], damage, Ai, side_i);
+    force_side(i, side_i);
     ForceTerm t;
+    // i's force and sums in local copies while its neighbours are summed: the compiler then knows
+    // that the neighbours' sums (written in the same loop) are not i's. The additions come in the
+    // same order as into the arrays, so the sums are the same.
+    double fi[3] = {f[i][0], f[i][1], f[i][2]};
+    double si[Column::L];
+    for (int k = Column::DE_PAIR; k < Column::L; k++) si[k] = state[i][k];
 
     if (symmetric) {
       // i and its own image(s): only i's side counts (the image's is its mirror)
@@ -493,7 +545,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
         MirrorBuffer buf;
         ForceSide image;
         mirror_side(side_i, images[k], buf, image);
-        if (force_term(side_i, image, t)) add_term(i, t.f, t.de_a, t.vsig, t.xsph_a, nullptr);
+        if (force_term(side_i, image, t)) add_term(fi, si, t.f, t.de_a, t.vsig, t.xsph_a, nullptr);
       }
     }
 
@@ -503,15 +555,14 @@ void PairSPHImpact::compute(int eflag, int vflag)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       // beyond the support: skip before gathering j's state (force_term tests it exactly)
-      if (!may_be_in_support(side_i.x, atom->x[j], hi, state[j][Column::H], 1.0)) continue;
-      double Aj[6];
+      if (!may_be_in_support(side_i.x, x[j], hi, rows[j].h, 1.0)) continue;
       ForceSide side_j;
-      force_side(j, rmass ? rmass[j] : mass[type[j]], damage, Aj, side_j);
+      force_side(j, side_j);
       // a pair beyond the support has no image within it either (i and j are on the same side)
       if (!force_term(side_i, side_j, t)) continue;
-      double *si = state[i], *sj = state[j];
+      double *sj = state[j];
       for (int k = 0; k < 3; k++) {
-        f[i][k] += t.f[k];
+        fi[k] += t.f[k];
         f[j][k] -= t.f[k];
       }
       si[Column::DE_PAIR] += t.de_a;
@@ -534,10 +585,12 @@ void PairSPHImpact::compute(int eflag, int vflag)
         mirror_side(side_j, images[k], buf, image);
         if (!force_term(side_i, image, t)) continue;
         const double minus_f[3] = {-t.f[0], -t.f[1], -t.f[2]};
-        add_term(i, t.f, t.de_a, t.vsig, t.xsph_a, nullptr);
-        add_term(j, minus_f, t.de_b, t.vsig, t.xsph_b, &images[k]);
+        add_term(fi, si, t.f, t.de_a, t.vsig, t.xsph_a, nullptr);
+        add_term(f[j], sj, minus_f, t.de_b, t.vsig, t.xsph_b, &images[k]);
       }
     }
+    for (int k = 0; k < 3; k++) f[i][k] = fi[k];
+    for (int k = Column::DE_PAIR; k < Column::L; k++) state[i][k] = si[k];
   }
 
   reverse_first = Column::DE_PAIR;
@@ -579,8 +632,8 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
     for (int p = 0; p < 3; p++)
       for (int q = 0; q < 3; q++) t.xg[3 * p + q] = xij[p] * g[q];
   // LV_a -= V_b v_ab (x) g, M_a -= V_b x_ab (x) g; LV_b, M_b with V_a (the same products)
-  t.Va = t.excluded_b ? 0.0 : a.m / a.rho;
-  t.Vb = t.excluded_a ? 0.0 : b.m / b.rho;
+  t.Va = t.excluded_b ? 0.0 : a.volume;
+  t.Vb = t.excluded_a ? 0.0 : b.volume;
   return true;
 }
 
@@ -643,15 +696,30 @@ void PairSPHImpact::compute_velocity_gradient()
   int ncandidates = 0;
   const double candidate_factor = 1.0 + CANDIDATE_MARGIN;
 
+  // the rows of owned and ghost atoms (the first cache line of each)
+  grow_rows(nall);
+  for (int i = 0; i < nall; i++) {
+    PairRow &row = rows[i];
+    for (int a = 0; a < 3; a++) row.v[a] = v[i][a];
+    row.m = rmass ? rmass[i] : mass[type[i]];
+    row.rho = state[i][Column::RHO];
+    row.h = state[i][Column::H];
+    row.volume = row.m / row.rho;
+    row.failed = damage && damage->failed(i);
+    row.has_no_tension = damage && state[i][Column::NO_TENSION] > 0.0;
+  }
+
   auto side = [&](int i) {
+    const PairRow &row = rows[i];
     GradientSide s;
     s.x = x[i];
-    s.v = v[i];
-    s.m = rmass ? rmass[i] : mass[type[i]];
-    s.rho = state[i][Column::RHO];
-    s.h = state[i][Column::H];
-    s.failed = damage && damage->failed(i);
-    s.has_no_tension = damage && state[i][Column::NO_TENSION] > 0.0;
+    s.v = row.v;
+    s.m = row.m;
+    s.rho = row.rho;
+    s.h = row.h;
+    s.volume = row.volume;
+    s.failed = row.failed;
+    s.has_no_tension = row.has_no_tension;
     return s;
   };
   auto mirror = [](const GradientSide &s, const Reflection &r, double *xbuf, double *vbuf) {
@@ -665,10 +733,16 @@ void PairSPHImpact::compute_velocity_gradient()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    double *si = state[i];
+    double *state_i = state[i];
     const GradientSide side_i = side(i);
     GradientTerm t;
     double xbuf[3], vbuf[3];
+
+    // i's sums in a local copy while its neighbours are summed (as in the force pass: the same
+    // additions in the same order, and the compiler knows they are not a neighbour's)
+    double sums_i[Column::NCOLUMNS];
+    for (int k = Column::L; k < Column::NCOLUMNS; k++) sums_i[k] = state_i[k];
+    double *si = sums_i;
 
     if (symmetric) {
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
@@ -687,7 +761,7 @@ void PairSPHImpact::compute_velocity_gradient()
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double *sj = state[j];
-      if (!may_be_in_support(side_i.x, x[j], side_i.h, sj[Column::H], candidate_factor)) continue;
+      if (!may_be_in_support(side_i.x, x[j], side_i.h, rows[j].h, candidate_factor)) continue;
       candidate_j[ncandidates++] = j;
       const GradientSide side_j = side(j);
       if (!gradient_term(side_i, side_j, t)) continue;
@@ -701,6 +775,7 @@ void PairSPHImpact::compute_velocity_gradient()
         add_gradient(sj, t.wb, t.Va, t.vg, t.xg, t.excluded_b, &images[k]);
       }
     }
+    for (int k = Column::L; k < Column::NCOLUMNS; k++) state_i[k] = sums_i[k];
   }
 
   candidate_first[inum] = ncandidates;

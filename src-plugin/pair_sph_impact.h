@@ -93,15 +93,41 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   std::vector<double> type_initial_spacing;
   inline double initial_spacing(int i, double m) const;
 
-  // One particle of a pair as the pair terms see it: a real atom (pointers into the atom and
-  // state arrays) or the mirror image of one across symmetry planes (pointers into a buffer).
+  // A compact copy of what the pair loops read of each atom (owned and ghost), one 192-byte row
+  // (three cache lines) per atom, filled at the start of each pass from the atom and fix arrays;
+  // the neighbour loops then read it instead of the 55-column state rows. Its first cache line
+  // is all the gradient pass reads besides the position. The force pass's sigma/rho^2 and, for
+  // pairs with a failed particle, its compressive part are computed once per atom, not per pair.
+  struct alignas(64) PairRow {
+    double v[3];                    // gradient pass: half-step velocity; force pass: predicted
+    double m, rho, h;
+    double volume;                  // m / rho (gradient pass, for LV and M)
+    int failed;                     // fix sph/damage's flag
+    int has_no_tension;             // gradient pass: Column::NO_TENSION
+    double A[6];                    // force pass: sigma/rho^2 = (S - P I)/rho^2 (Voigt)
+    double R[6];                    // force pass: artificial stress
+    double c;                       // force pass: sound speed
+    int zero_r;                     // force pass: R is zero
+    int have_compressive;           // force pass: A_compressive computed (first failed pair)
+    double pad[2];
+  };
+  static_assert(sizeof(PairRow) == 192, "PairRow: three cache lines");
+  PairRow *rows = nullptr;
+  double (*A_compressive)[6] = nullptr;    // per atom, the compressive part of A, when computed
+  int max_rows = 0;
+  void grow_rows(int nall);
+
+  // One particle of a pair as the pair terms see it: a real atom (pointers into its PairRow) or
+  // the mirror image of one across symmetry planes (pointers into a buffer).
   struct ForceSide {
     const double *x, *v, *A, *R;    // position, predicted velocity, sigma/rho^2 and R (Voigt)
     double m, rho, c, h;
     int index;                      // the atom (its initial spacing, for the artificial stress)
     bool failed, zero_r;
-    bool have_compressive;          // A_compressive computed (first pair with a failed particle)
+    PairRow *row;                   // the atom's row (nullptr: an image), whose A_compressive caches
+    bool have_compressive;          // image: A_compressive computed (first pair with a failed particle)
     double A_compressive[6];
+    const double *compressive(PairSPHImpact &pair);    // the compressive part of A
   };
   struct MirrorBuffer {
     double x[3], v[3], A[6], R[6];
@@ -114,7 +140,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   };
   struct GradientSide {
     const double *x, *v;
-    double m, rho, h;
+    double m, rho, h, volume;
     bool failed;
     bool has_no_tension;            // no tensile principal stress (Column::NO_TENSION)
   };
@@ -126,8 +152,8 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // planes normal to x and y, at most two each: 4 single reflections, 4 products of two
   static constexpr int MAX_IMAGES = 8;
 
-  bool force_term(ForceSide &a, const ForceSide &b, ForceTerm &t) const;
-  void force_side(int i, double m, const FixSPHDamage *damage, double *A, ForceSide &side) const;
+  bool force_term(ForceSide &a, ForceSide &b, ForceTerm &t);
+  void force_side(int i, ForceSide &side);
   static void mirror_side(const ForceSide &s, const Reflection &mirror, MirrorBuffer &buf,
                           ForceSide &image);
   bool gradient_term(const GradientSide &a, const GradientSide &b, GradientTerm &t) const;
