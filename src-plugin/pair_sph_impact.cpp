@@ -344,11 +344,12 @@ inline const double *PairSPHImpact::ForceSide::compressive(PairSPHImpact &pair)
 
 __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &a, ForceSide &b, ForceTerm &t)
 {
-  double xij[3], r2, r, hij, g[3];
-  if (!pair_in_support(a.x, b.x, a.h, b.h, xij, r2, r, hij, g)) return false;
+  PairGeometry p;
+  if (!pair_in_support(a.x, b.x, a.h, b.h, p)) return false;
+  const double *xij = p.xij, *g = p.g;
   const double vij[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
   const double vx = vij[0] * xij[0] + vij[1] * xij[1] + vij[2] * xij[2];
-  const double Pi = viscosity.Pi(vx, r2, hij, 0.5 * (a.c + b.c), 0.5 * (a.rho + b.rho));
+  const double Pi = viscosity.Pi(vx, p.r2, p.hij, 0.5 * (a.c + b.c), 0.5 * (a.rho + b.rho));
 
   // pair tensor T = A_a + A_b + D with the dissipative part D = -Pi I [+ (R_a + R_b) f^n]
   double D[6] = {-Pi, -Pi, -Pi, 0.0, 0.0, 0.0};
@@ -363,7 +364,8 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
   // skipping it saves two kernel evaluations per pair
   if (stress_epsilon > 0.0 && !failed_pair && !(a.zero_r && b.zero_r)) {
     const double dp0ij = 0.5 * (initial_spacing(a.index, a.m) + initial_spacing(b.index, b.m));
-    const double fij = artificialStressFactor(kernel.W(r, hij), kernel.W(dp0ij, hij), stress_exponent);
+    const double fij = artificialStressFactor(kernel.Wq(p.q, p.inv_h),
+                                              kernel.Wq(dp0ij * p.inv_h, p.inv_h), stress_exponent);
     for (int k = 0; k < 6; k++) D[k] += (a.R[k] + b.R[k]) * fij;
   }
   double Aag[3], Abg[3], Dg[3];
@@ -383,9 +385,9 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
   const double heat = -0.5 * (vij[0] * Dg[0] + vij[1] * Dg[1] + vij[2] * Dg[2]);
   t.de_a = b.m * (power_a + heat);
   t.de_b = a.m * (power_b + heat);
-  t.vsig = signalVelocity(a.c, b.c, vx, r);
+  t.vsig = signalVelocity(a.c, b.c, vx, p.r);
   if (xsph_epsilon > 0.0) {
-    const double w = kernel.W(r, hij) / (0.5 * (a.rho + b.rho));
+    const double w = kernel.Wq(p.q, p.inv_h) / (0.5 * (a.rho + b.rho));
     for (int k = 0; k < 3; k++) {
       t.xsph_a[k] = -b.m * w * vij[k];
       t.xsph_b[k] = a.m * w * vij[k];
@@ -609,8 +611,9 @@ void PairSPHImpact::compute(int eflag, int vflag)
 
 inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSide &b, GradientTerm &t) const
 {
-  double xij[3], r2, r, hij, g[3];
-  if (!pair_in_support(a.x, b.x, a.h, b.h, xij, r2, r, hij, g)) return false;
+  PairGeometry p;
+  if (!pair_in_support(a.x, b.x, a.h, b.h, p)) return false;
+  const double *xij = p.xij, *g = p.g;
   const double vij[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
   // a crack is not a stretch of the intact side: a failed neighbour is left out of the corrected
   // gradient LV M^-1 of an intact particle in tension (fix sph/impact renormalises it over the
@@ -621,14 +624,14 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
   // step (a ratchet). The plain sum L keeps every neighbour, unbiased: it is the fallback where the
   // kept neighbours cannot renormalise (|det M| <= 1e-3). The failed particle counts all its
   // neighbours.
-  t.wa = -b.m / a.rho;
-  t.wb = -a.m / b.rho;
+  t.wa = -b.m * a.inv_rho;
+  t.wb = -a.m * b.inv_rho;
   t.excluded_a = leavesOutOfGradient(a.failed, a.has_no_tension, b.failed);
   t.excluded_b = leavesOutOfGradient(b.failed, b.has_no_tension, a.failed);
   // L_a += -(m_b/rho_a) v_ab (x) g,  L_b += -(m_a/rho_b) v_ab (x) g  (grad_b W_ba = -g)
   for (int p = 0; p < 3; p++)
     for (int q = 0; q < 3; q++) t.vg[3 * p + q] = vij[p] * g[q];
-  if (accumulate_lvm)
+  if (a.wants_lvm || b.wants_lvm)
     for (int p = 0; p < 3; p++)
       for (int q = 0; q < 3; q++) t.xg[3 * p + q] = xij[p] * g[q];
   // LV_a -= V_b v_ab (x) g, M_a -= V_b x_ab (x) g; LV_b, M_b with V_a (the same products)
@@ -637,14 +640,14 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
   return true;
 }
 
-inline void PairSPHImpact::add_gradient(double *s, double w, double V, const double *vg, const double *xg,
-                                 bool excluded, const Reflection *mirror) const
+inline void PairSPHImpact::add_gradient(double *s, bool lvm, double w, double V, const double *vg,
+                                        const double *xg, bool excluded, const Reflection *mirror) const
 {
   double vr[9], xr[9];
   if (mirror) {
     mirror->tensor(vg, vr);
     vg = vr;
-    if (accumulate_lvm) {
+    if (lvm) {
       mirror->tensor(xg, xr);
       xg = xr;
     }
@@ -652,9 +655,9 @@ inline void PairSPHImpact::add_gradient(double *s, double w, double V, const dou
   s[Column::NEIGHBOURS] += 1.0;
   if (excluded) s[Column::EXCLUDED] += 1.0;
   for (int k = 0; k < 9; k++) s[Column::L + k] += w * vg[k];
-  // LV and M: for correction yes, and with failure for the particles that leave out a
-  // neighbour (fix sph/impact renormalises their gradient with them)
-  if (accumulate_lvm)
+  // LV and M: for correction yes, and with failure for the particles that may leave out a
+  // neighbour (fix sph/impact renormalises their gradient with them; GradientSide::wants_lvm)
+  if (lvm)
     for (int k = 0; k < 9; k++) {
       s[Column::LV + k] -= V * vg[k];
       s[Column::M + k] -= V * xg[k];
@@ -674,7 +677,6 @@ void PairSPHImpact::compute_velocity_gradient()
   const int nsum = Column::NCOLUMNS - Column::L;
   for (int i = 0; i < nall; i++) memset(&state[i][Column::L], 0, nsum * sizeof(double));
   const FixSPHDamage *damage = fix->damage_fix();
-  accumulate_lvm = correction || damage;
   const bool symmetric = fix->has_symmetry();
   const double rc_max = fix->cutoff();
   Reflection images[MAX_IMAGES];
@@ -702,9 +704,10 @@ void PairSPHImpact::compute_velocity_gradient()
     PairRow &row = rows[i];
     for (int a = 0; a < 3; a++) row.v[a] = v[i][a];
     row.m = rmass ? rmass[i] : mass[type[i]];
-    row.rho = state[i][Column::RHO];
+    const double rho = state[i][Column::RHO];
     row.h = state[i][Column::H];
-    row.volume = row.m / row.rho;
+    row.volume = row.m / rho;
+    row.inv_rho = 1.0 / rho;
     row.failed = damage && damage->failed(i);
     row.has_no_tension = damage && state[i][Column::NO_TENSION] > 0.0;
   }
@@ -715,11 +718,12 @@ void PairSPHImpact::compute_velocity_gradient()
     s.x = x[i];
     s.v = row.v;
     s.m = row.m;
-    s.rho = row.rho;
+    s.inv_rho = row.inv_rho;
     s.h = row.h;
     s.volume = row.volume;
     s.failed = row.failed;
     s.has_no_tension = row.has_no_tension;
+    s.wants_lvm = correction || (damage && !s.failed && !s.has_no_tension);
     return s;
   };
   auto mirror = [](const GradientSide &s, const Reflection &r, double *xbuf, double *vbuf) {
@@ -748,7 +752,7 @@ void PairSPHImpact::compute_velocity_gradient()
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
       for (int k = 0; k < nimages; k++)
         if (gradient_term(side_i, mirror(side_i, images[k], xbuf, vbuf), t))
-          add_gradient(si, t.wa, t.Vb, t.vg, t.xg, t.excluded_a, nullptr);
+          add_gradient(si, side_i.wants_lvm, t.wa, t.Vb, t.vg, t.xg, t.excluded_a, nullptr);
     }
 
     const int *jlist = firstneigh[i];
@@ -765,14 +769,14 @@ void PairSPHImpact::compute_velocity_gradient()
       candidate_j[ncandidates++] = j;
       const GradientSide side_j = side(j);
       if (!gradient_term(side_i, side_j, t)) continue;
-      add_gradient(si, t.wa, t.Vb, t.vg, t.xg, t.excluded_a, nullptr);
-      add_gradient(sj, t.wb, t.Va, t.vg, t.xg, t.excluded_b, nullptr);
+      add_gradient(si, side_i.wants_lvm, t.wa, t.Vb, t.vg, t.xg, t.excluded_a, nullptr);
+      add_gradient(sj, side_j.wants_lvm, t.wb, t.Va, t.vg, t.xg, t.excluded_b, nullptr);
       if (!symmetric) continue;
       const int nimages = pair_images(side_i.x, side_j.x, rc_max, images);
       for (int k = 0; k < nimages; k++) {
         if (!gradient_term(side_i, mirror(side_j, images[k], xbuf, vbuf), t)) continue;
-        add_gradient(si, t.wa, t.Vb, t.vg, t.xg, t.excluded_a, nullptr);
-        add_gradient(sj, t.wb, t.Va, t.vg, t.xg, t.excluded_b, &images[k]);
+        add_gradient(si, side_i.wants_lvm, t.wa, t.Vb, t.vg, t.xg, t.excluded_a, nullptr);
+        add_gradient(sj, side_j.wants_lvm, t.wb, t.Va, t.vg, t.xg, t.excluded_b, &images[k]);
       }
     }
     for (int k = Column::L; k < Column::NCOLUMNS; k++) state_i[k] = sums_i[k];

@@ -63,19 +63,29 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   FixSPHImpact *fix;
   int reverse_first, reverse_count;   // columns the reverse communication carries
 
-  // Is j within the kernel support 2 h_ij of i (h_ij = (h_i + h_j)/2)? If so, also give
-  // x_ij = x_i - x_j, r^2, r, h_ij and grad_i W_ij, which both passes of the step need.
+  // What both passes need of a pair within the kernel support.
+  struct PairGeometry {
+    double xij[3];                  // x_i - x_j
+    double r2, r, inv_r;
+    double hij, inv_h, q;           // h_ij = (h_i + h_j)/2, 1/h_ij, r/h_ij
+    double g[3];                    // grad_i W_ij
+  };
+  // Is j within the kernel support 2 h_ij of i? If so, also give its geometry. Two divisions per
+  // pair (1/h and 1/r), the rest multiplications.
   inline bool pair_in_support(const double *xi, const double *xj, double hi, double hj,
-                              double *xij, double &r2, double &r, double &hij, double *g) const
+                              PairGeometry &p) const
   {
-    for (int a = 0; a < 3; a++) xij[a] = xi[a] - xj[a];
-    r2 = xij[0] * xij[0] + xij[1] * xij[1] + xij[2] * xij[2];
-    hij = 0.5 * (hi + hj);
-    const double rc = Kernel::support * hij;
-    if (r2 >= rc * rc || r2 == 0.0) return false;
-    r = std::sqrt(r2);
-    const double dWdr = kernel.dWdr(r, hij);
-    for (int a = 0; a < 3; a++) g[a] = dWdr * xij[a] / r;
+    for (int a = 0; a < 3; a++) p.xij[a] = xi[a] - xj[a];
+    p.r2 = p.xij[0] * p.xij[0] + p.xij[1] * p.xij[1] + p.xij[2] * p.xij[2];
+    p.hij = 0.5 * (hi + hj);
+    const double rc = Kernel::support * p.hij;
+    if (p.r2 >= rc * rc || p.r2 == 0.0) return false;
+    p.r = std::sqrt(p.r2);
+    p.inv_r = 1.0 / p.r;
+    p.inv_h = 1.0 / p.hij;
+    p.q = p.r * p.inv_h;
+    const double dWdr_over_r = kernel.dWdrq(p.q, p.inv_h) * p.inv_r;
+    for (int a = 0; a < 3; a++) p.g[a] = dWdr_over_r * p.xij[a];
     return true;
   }
 
@@ -100,16 +110,16 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // pairs with a failed particle, its compressive part are computed once per atom, not per pair.
   struct alignas(64) PairRow {
     double v[3];                    // gradient pass: half-step velocity; force pass: predicted
-    double m, rho, h;
-    double volume;                  // m / rho (gradient pass, for LV and M)
+    double m, h;
+    double volume, inv_rho;         // gradient pass: m / rho and 1 / rho
     int failed;                     // fix sph/damage's flag
     int has_no_tension;             // gradient pass: Column::NO_TENSION
     double A[6];                    // force pass: sigma/rho^2 = (S - P I)/rho^2 (Voigt)
     double R[6];                    // force pass: artificial stress
-    double c;                       // force pass: sound speed
+    double rho, c;                  // force pass: density, sound speed
     int zero_r;                     // force pass: R is zero
     int have_compressive;           // force pass: A_compressive computed (first failed pair)
-    double pad[2];
+    double pad;
   };
   static_assert(sizeof(PairRow) == 192, "PairRow: three cache lines");
   PairRow *rows = nullptr;
@@ -140,9 +150,12 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   };
   struct GradientSide {
     const double *x, *v;
-    double m, rho, h, volume;
+    double m, inv_rho, h, volume;
     bool failed;
     bool has_no_tension;            // no tensile principal stress (Column::NO_TENSION)
+    // LV and M wanted: with correction yes for all; with failure only for an intact particle with
+    // a tensile principal stress, the only one that can leave out a neighbour (leavesOutOfGradient)
+    bool wants_lvm;
   };
   struct GradientTerm {
     double wa, wb, Va, Vb;          // weights of v_ab (x) g in L_a, L_b; volumes for LV and M
@@ -157,9 +170,8 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   static void mirror_side(const ForceSide &s, const Reflection &mirror, MirrorBuffer &buf,
                           ForceSide &image);
   bool gradient_term(const GradientSide &a, const GradientSide &b, GradientTerm &t) const;
-  bool accumulate_lvm = false;    // LV and M wanted (correction yes, or a damage fix)
-  void add_gradient(double *s, double w, double V, const double *vg, const double *xg, bool excluded,
-                    const Reflection *mirror) const;
+  void add_gradient(double *s, bool lvm, double w, double V, const double *vg, const double *xg,
+                    bool excluded, const Reflection *mirror) const;
   int pair_images(const double *xi, const double *xj, double rc, Reflection *images) const;
 
   // The interacting pairs of the step (found once, by the gradient pass, and reused by the force

@@ -73,6 +73,47 @@ struct Kernel {
     }
   }
 
+  // W and dW/dr from q = r / h and 1/h: the same functions, for the pair loops, which compute 1/h_ij
+  // once per pair (the forms above divide twice per call). They agree with W(r, h) and dWdr(r, h)
+  // to rounding (the unit tests check 1e-14 relative).
+  inline double Wq(double q, double inv_h) const
+  {
+    if (q >= support) return 0.0;
+    const double inv_h3 = inv_h * inv_h * inv_h;
+    switch (type) {
+      case KernelType::WendlandC2: {
+        const double t = 1.0 - 0.5 * q;
+        return (21.0 / (16.0 * pi)) * inv_h3 * (t * t) * (t * t) * (2.0 * q + 1.0);
+      }
+      case KernelType::CubicSpline:
+      default: {
+        const double sigma = (1.0 / pi) * inv_h3;
+        if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        const double t = 2.0 - q;
+        return sigma * 0.25 * t * t * t;
+      }
+    }
+  }
+  inline double dWdrq(double q, double inv_h) const
+  {
+    if (q >= support) return 0.0;
+    const double inv_h2 = inv_h * inv_h;
+    const double inv_h4 = inv_h2 * inv_h2;
+    switch (type) {
+      case KernelType::WendlandC2: {
+        const double t = 1.0 - 0.5 * q;
+        return (-105.0 / (16.0 * pi)) * inv_h4 * q * t * t * t;
+      }
+      case KernelType::CubicSpline:
+      default: {
+        const double sigma = (1.0 / pi) * inv_h4;
+        if (q < 1.0) return sigma * (-3.0 * q + 2.25 * q * q);
+        const double t = 2.0 - q;
+        return sigma * (-0.75 * t * t);
+      }
+    }
+  }
+
   // grad_i W(|x_ij|, h) for x_ij = x_i - x_j, r = |x_ij| (> 0; returns 0 at r = 0).
   inline Eigen::Vector3d gradW(const Eigen::Vector3d& x_ij, double r, double h) const
   {

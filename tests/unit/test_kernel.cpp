@@ -164,6 +164,27 @@ TEST_P(KernelTest, LatticeGradientIdentity)
   EXPECT_LT((M_grad - I).cwiseAbs().maxCoeff(), 1e-2) << M_grad;
 }
 
+// The reciprocal forms the pair loops use, Wq(r/h, 1/h) and dWdrq(r/h, 1/h), are W(r, h) and
+// dWdr(r, h) to rounding, over the support and at its edge, for smoothing lengths of the decks
+// (tens of microns) and of the unit tests (order 1).
+TEST_P(KernelTest, ReciprocalFormsMatch)
+{
+  const Kernel k = makeKernel(GetParam());
+  for (double h : {1.0, 1.7, 2.5e-5, 1.25e-4}) {
+    const double inv_h = 1.0 / h;
+    const double w_scale = inv_h * inv_h * inv_h, dw_scale = w_scale * inv_h;
+    for (int i = 0; i <= 2100; ++i) {
+      const double r = 1e-3 * i * h;
+      const double q = r * inv_h;
+      EXPECT_NEAR(k.Wq(q, inv_h), k.W(r, h), 1e-14 * w_scale) << "h = " << h << ", r/h = " << q;
+      EXPECT_NEAR(k.dWdrq(q, inv_h), k.dWdr(r, h), 1e-14 * dw_scale) << "h = " << h << ", r/h = " << q;
+    }
+    EXPECT_EQ(k.Wq(2.0, inv_h), 0.0);
+    EXPECT_EQ(k.dWdrq(2.0, inv_h), 0.0);
+    EXPECT_EQ(k.Wq(2.5, inv_h), 0.0);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BothKernels, KernelTest,
                          ::testing::Values(KernelType::CubicSpline, KernelType::WendlandC2),
                          [](const ::testing::TestParamInfo<KernelType>& info) {
