@@ -7,6 +7,7 @@
     all      all of the above for one case
     matrix   all of the above for every case folder of a glob: table and trend plots
     readout  are the answers converged in simulated time (over the last frames of the dump)?
+    resolution  one case at several spacings: per answer its extrapolation or spread
     validate the answers of a run matrix against independent references: doc/validation.md
 
 A CASE is a folder with log.lammps and a dump (dump.sphere_plate or the only dump* file), or a
@@ -158,6 +159,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="fraction of the simulated time at the end that is judged (0.25)")
     p.add_argument("--tolerance", type=float, default=0.02,
                    help="largest relative change allowed over the window (0.02)")
+    p.add_argument("--json", action="store_true", help="print the results as JSON")
+    p = sub.add_parser("resolution", help="one case at several spacings: converged or its spread",
+                       description="Read analysis/answers.json of each folder (one case at "
+                       "several dx): per answer the extrapolation to dx = 0 where the three finest "
+                       "spacings move monotonically, else their spread, whether the last refinement "
+                       "moved it by less than TOLERANCE, and the bias of the preset spacing.")
+    p.add_argument("folders", nargs="+", help="case folders (or answers.json files)")
+    p.add_argument("--tolerance", type=float, default=0.02,
+                   help="largest relative change of the last refinement called converged (0.02)")
+    p.add_argument("--preset-dx", type=float, default=0.125,
+                   help="spacing (mm) whose bias is reported (0.125, the quick preset)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("matrix", help="every case folder of a glob: table and trend plots",
                        description="Analyse every case folder matching the patterns (quote them: "
@@ -335,6 +347,13 @@ def _validate(args) -> int:
     return 1 if planar and planar[0] != 0 else 0
 
 
+def _resolution(args) -> int:
+    from analysis.resolution import markdown, resolution
+    result = resolution(args.folders, tolerance=args.tolerance, preset_dx_mm=args.preset_dx)
+    print(to_json(result) if args.json else f"case {result['case']}\n" + markdown(result), end="")
+    return 0
+
+
 COMMANDS = {"crater": _crater, "ejecta": _ejecta, "witness": _witness, "cloud": _cloud,
             "all": _all, "readout": _readout}
 
@@ -346,6 +365,8 @@ def main(argv=None) -> int:
             return _matrix(args)
         if args.command == "validate":
             return _validate(args)
+        if args.command == "resolution":
+            return _resolution(args)
         _print(args, COMMANDS[args.command](args))
     except (DumpFormatError, AnalysisError, OSError, ValueError) as err:
         _warn(args.command)

@@ -1,0 +1,177 @@
+"""Convergence in the particle spacing: what each answer tends to, or its uncertainty.
+
+A resolution study runs one case at several spacings dx (`scripts/run_matrix.py --var dx=...`,
+one --out per spacing) and analyses each (`python3 -m analysis all`, or run_matrix --analyse,
+which writes <case>/analysis/answers.json). `python3 -m analysis resolution <case folders>`
+reads those answers and, per quantity, from the three finest spacings dx1 > dx2 > dx3 with
+values f1, f2, f3:
+
+* **monotone** (f2 - f1 and f3 - f2 non-zero and of one sign): Richardson extrapolation to
+  dx = 0, f = f3 + (f3 - f2) dx3^p / (dx2^p - dx3^p), with the observed order p solved from
+  (f2 - f1) / (f3 - f2) = (dx1^p - dx2^p) / (dx2^p - dx3^p) and kept within [0.5, 2]; where
+  no order in (0.05, 20) fits (the changes do not shrink), p = 1 (first order, that of SPH
+  with shocks and failure). The uncertainty is |f - f3|: the part of the answer the finest run
+  has not reached.
+* **not monotone**: the value is f3 and the uncertainty the spread (max - min) of the three.
+* **converged** when the last refinement moved the answer by at most the tolerance (relative
+  to f3, default 2 %, as the read-out rule in time).
+* the **bias** of a preset spacing (default 0.125 mm, quick): (f_preset - f) / f.
+
+With two spacings only: the value is the finer one and the uncertainty their difference.
+Roache's grid convergence index (J. Fluids Eng. 116 (1994) 405; Celik et al., J. Fluids Eng.
+130 (2008) 078001) is the same extrapolation with a safety factor; we report the bare
+difference and say so.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from scipy.optimize import brentq
+
+from analysis.case import AnalysisError
+
+# the study's answers, as analysis/answers.json names them
+QUANTITIES = {
+    "crater_diameter_mm": "front crater diameter (mm)",
+    "hole_diameter_mm": "hole diameter (mm)",
+    "front_ejecta_mass_mg": "front ejecta (mg)",
+    "rear_ejecta_mass_mg": "rear ejecta (mg)",
+    "front_wp_largest_scar_mm": "largest front scar (mm)",
+    "rear_wp_largest_scar_mm": "largest rear scar (mm)",
+    "rear_leading_edge_velocity_km_s": "rear cloud leading edge (km/s)",
+}
+ORDER_BOUNDS = (0.5, 2.0)
+
+
+@dataclass
+class QuantityResolution:
+    name: str
+    dx_mm: list
+    values: list
+    value: float | None = None           # extrapolated (monotone) or the finest
+    uncertainty: float | None = None
+    method: str = ""                     # extrapolated | spread | missing
+    order: float | None = None           # observed order p (monotone)
+    converged: bool = False
+    last_change: float | None = None     # |f3 - f2| / |f3|
+    preset_value: float | None = None
+    preset_bias: float | None = None     # (f_preset - value) / value
+
+
+def observed_order(dx: tuple, f: tuple) -> float | None:
+    """p with (f2 - f1) / (f3 - f2) = (dx1^p - dx2^p) / (dx2^p - dx3^p), or None if no p in
+    (0.05, 20) fits (changes that do not shrink with dx)."""
+    ratio = (f[1] - f[0]) / (f[2] - f[1])
+
+    def mismatch(p):
+        return (dx[0] ** p - dx[1] ** p) / (dx[1] ** p - dx[2] ** p) - ratio
+
+    lo, hi = 0.05, 20.0
+    try:
+        if mismatch(lo) * mismatch(hi) > 0.0:
+            return None
+        return brentq(mismatch, lo, hi, xtol=1e-10)
+    except (ValueError, ZeroDivisionError, OverflowError):
+        return None
+
+
+def estimate(name: str, dx_mm: list, values: list, tolerance: float = 0.02,
+             preset_dx_mm: float | None = 0.125) -> QuantityResolution:
+    """The resolution verdict of one quantity from its values at the spacings dx_mm."""
+    pairs = sorted(zip(dx_mm, values), key=lambda p: -p[0])
+    result = QuantityResolution(name, [p[0] for p in pairs], [p[1] for p in pairs])
+    known = [(d, v) for d, v in pairs if v is not None]
+    if len(known) < 2 or len(known) < len(pairs):
+        result.method = "missing"
+        return result
+    finest = known[-3:]
+    dx = tuple(d for d, _ in finest)
+    f = tuple(v for _, v in finest)
+    f_fine = f[-1]
+    if len(finest) == 3 and (f[1] - f[0]) * (f[2] - f[1]) > 0.0:
+        p = observed_order(dx, f)
+        if p is None:
+            p = 1.0
+        p = min(max(p, ORDER_BOUNDS[0]), ORDER_BOUNDS[1])
+        result.order = p
+        result.value = f[2] + (f[2] - f[1]) * dx[2] ** p / (dx[1] ** p - dx[2] ** p)
+        result.uncertainty = abs(result.value - f[2])
+        result.method = "extrapolated"
+    else:
+        result.value = f_fine
+        result.uncertainty = max(f) - min(f)
+        result.method = "spread"
+    change = abs(f[-1] - f[-2])
+    result.last_change = change / abs(f_fine) if f_fine != 0.0 else (0.0 if change == 0 else math.inf)
+    result.converged = result.last_change <= tolerance
+    if preset_dx_mm is not None:
+        for d, v in known:
+            if math.isclose(d, preset_dx_mm, rel_tol=1e-6):
+                result.preset_value = v
+                if result.value:
+                    result.preset_bias = (v - result.value) / result.value
+    return result
+
+
+def load_answers(folder: str | Path) -> dict:
+    """<folder>/analysis/answers.json, or <folder> itself if it is the file."""
+    path = Path(folder)
+    if path.is_dir():
+        path = path / "analysis" / "answers.json"
+    if not path.is_file():
+        raise AnalysisError(f"{path}: no answers.json (run `python3 -m analysis all` on the case, "
+                            f"or scripts/run_matrix.py --analyse)")
+    answers = json.loads(path.read_text())
+    if answers.get("dx_mm") is None:
+        raise AnalysisError(f"{path}: no dx_mm")
+    return answers
+
+
+def resolution(folders: list, tolerance: float = 0.02,
+               preset_dx_mm: float | None = 0.125) -> dict:
+    """Per quantity, the verdict over the case folders (one case at several spacings)."""
+    answers = [load_answers(folder) for folder in folders]
+    cases = {a.get("case") for a in answers}
+    if len(cases) > 1:
+        raise AnalysisError(f"the folders hold different cases {sorted(map(str, cases))}: a "
+                            f"resolution study is one case at several spacings")
+    dx = [a["dx_mm"] for a in answers]
+    if len(set(dx)) < len(dx):
+        raise AnalysisError(f"two folders have the same spacing (dx {sorted(dx)} mm)")
+    if len(dx) < 2:
+        raise AnalysisError("a resolution study needs at least two spacings")
+    quantities = {}
+    for name in QUANTITIES:
+        values = [a.get(name) for a in answers]
+        if name == "hole_diameter_mm":
+            # not perforated: no hole, a diameter of 0
+            values = [0.0 if v is None and a.get("perforated") is False else v
+                      for v, a in zip(values, answers)]
+        quantities[name] = asdict(estimate(name, dx, values, tolerance, preset_dx_mm))
+    return {"case": answers[0].get("case"), "dx_mm": sorted(dx, reverse=True),
+            "tolerance": tolerance, "preset_dx_mm": preset_dx_mm, "quantities": quantities}
+
+
+def markdown(result: dict) -> str:
+    """One row per quantity: values at each spacing (coarse to fine), the estimate and verdicts."""
+    dx = result["dx_mm"]
+    head = (["quantity"] + [f"dx {d:g}" for d in dx]
+            + ["estimate", "+-", "method (order)", "last change", "preset bias"])
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for name, q in result["quantities"].items():
+        by_dx = dict(zip(q["dx_mm"], q["values"]))
+        cells = [QUANTITIES[name]]
+        cells += [f"{by_dx[d]:.3g}" if by_dx.get(d) is not None else "-" for d in dx]
+        if q["method"] == "missing":
+            cells += ["-", "-", "missing", "-", "-"]
+        else:
+            order = f" ({q['order']:.2g})" if q["order"] is not None else ""
+            bias = f"{100 * q['preset_bias']:+.0f} %" if q["preset_bias"] is not None else "-"
+            cells += [f"{q['value']:.3g}", f"{q['uncertainty']:.2g}", q["method"] + order,
+                      f"{100 * q['last_change']:.1f} %" + ("" if q["converged"] else " (not conv.)"),
+                      bias]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
