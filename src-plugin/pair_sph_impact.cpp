@@ -32,6 +32,7 @@
 #include "utils.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -298,6 +299,11 @@ void PairSPHImpact::init_style()
   // reverse communication: the force pass sends heating, signal velocity [, XSPH]; the velocity
   // gradient pass sends L [, LV and M]
   comm_reverse = std::max(Column::XSPH - Column::DE_PAIR + 3, Column::NCOLUMNS - Column::L);
+
+  // SPH_IMPACT_PAIR_CANDIDATES=off: the force pass always walks the whole neighbour list (a check
+  // that the candidates change nothing: tests/decks/test_pair_candidates.py)
+  const char *candidates_env = std::getenv("SPH_IMPACT_PAIR_CANDIDATES");
+  candidates_enabled = !(candidates_env && std::string(candidates_env) == "off");
 
   neighbor->add_request(this);
 }
@@ -804,6 +810,7 @@ void PairSPHImpact::compute_velocity_gradient()
 
 bool PairSPHImpact::candidates_valid() const
 {
+  if (!candidates_enabled) return false;
   if (listed_step != update->ntimestep || listed_build != neighbor->lastcall) return false;
   const int nall = atom->nlocal + atom->nghost;
   if (nall != listed_nall || list->inum + 1 > max_first) return false;
@@ -817,7 +824,8 @@ bool PairSPHImpact::candidates_valid() const
 double PairSPHImpact::memory_usage()
 {
   return (double) max_first * sizeof(int) + (double) max_candidates * sizeof(int) +
-      (double) max_h_listed * sizeof(double);
+      (double) max_h_listed * sizeof(double) +
+      (double) max_rows * (sizeof(PairRow) + sizeof(double[6]));
 }
 
 /* ---------------------------------------------------------------------- */

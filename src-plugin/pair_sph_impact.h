@@ -187,6 +187,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   int max_first = 0, max_candidates = 0, max_h_listed = 0;
   LAMMPS_NS::bigint listed_step = -1, listed_build = -1;
   int listed_nall = -1;
+  bool candidates_enabled = true;    // environment SPH_IMPACT_PAIR_CANDIDATES=off: never used
   bool candidates_valid() const;
 
   void allocate();
