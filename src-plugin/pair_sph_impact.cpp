@@ -729,7 +729,7 @@ void PairSPHImpact::compute_velocity_gradient()
     s.volume = row.volume;
     s.failed = row.failed;
     s.has_no_tension = row.has_no_tension;
-    s.wants_lvm = correction || (damage && !s.failed && !s.has_no_tension);
+    s.wants_lvm = correction || (damage && row_wants_lvm(row));
     return s;
   };
   auto mirror = [](const GradientSide &s, const Reflection &r, double *xbuf, double *vbuf) {
@@ -794,10 +794,13 @@ void PairSPHImpact::compute_velocity_gradient()
   listed_build = neighbor->lastcall;
   listed_nall = nall;
 
-  // L and the neighbour counts [, LV and M]
+  // L and the neighbour counts [, LV and M: all with correction yes, with failure those of the
+  // particles that sum them]
   reverse_first = Column::L;
   reverse_count = (correction || damage) ? Column::NCOLUMNS - Column::L : Column::LV - Column::L;
+  reverse_lvm_by_row = damage && !correction;
   comm->reverse_comm(this);
+  reverse_lvm_by_row = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -830,12 +833,23 @@ double PairSPHImpact::memory_usage()
 
 /* ---------------------------------------------------------------------- */
 
+// the columns an atom's ghost sends back: with LV and M summed per particle (reverse_lvm_by_row),
+// only the particles that want them send them (the owner and its ghosts have the same flags, so
+// the receiver reads what was sent)
+inline int PairSPHImpact::reverse_columns(int i) const
+{
+  if (!reverse_lvm_by_row || row_wants_lvm(rows[i])) return reverse_count;
+  return Column::LV - Column::L;
+}
+
 int PairSPHImpact::pack_reverse_comm(int n, int first, double *buf)
 {
   double **state = fix->state;
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int k = 0; k < reverse_count; k++) buf[m++] = state[i][reverse_first + k];
+  for (int i = first; i < first + n; i++) {
+    const int count = reverse_columns(i);
+    for (int k = 0; k < count; k++) buf[m++] = state[i][reverse_first + k];
+  }
   return m;
 }
 
@@ -845,7 +859,8 @@ void PairSPHImpact::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     double *s = state[list[ii]];
-    for (int k = 0; k < reverse_count; k++) {
+    const int count = reverse_columns(list[ii]);
+    for (int k = 0; k < count; k++) {
       const int column = reverse_first + k;
       if (column == Column::VSIG)
         s[column] = std::max(s[column], buf[m++]);
