@@ -798,9 +798,7 @@ void PairSPHImpact::compute_velocity_gradient()
   // particles that sum them]
   reverse_first = Column::L;
   reverse_count = (correction || damage) ? Column::NCOLUMNS - Column::L : Column::LV - Column::L;
-  reverse_lvm_by_row = damage && !correction;
   comm->reverse_comm(this);
-  reverse_lvm_by_row = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -833,12 +831,18 @@ double PairSPHImpact::memory_usage()
 
 /* ---------------------------------------------------------------------- */
 
-// the columns an atom's ghost sends back: with LV and M summed per particle (reverse_lvm_by_row),
-// only the particles that want them send them (the owner and its ghosts have the same flags, so
-// the receiver reads what was sent)
-inline int PairSPHImpact::reverse_columns(int i) const
+// Is this the gradient pass's reverse communication with LV and M summed per particle (failure,
+// no correction)? Then only the particles that sum them send them.
+inline bool PairSPHImpact::reverse_lvm_by_row() const
 {
-  if (!reverse_lvm_by_row || row_wants_lvm(rows[i])) return reverse_count;
+  return reverse_first == Column::L && !correction && fix->damage_fix();
+}
+
+// the columns an atom's ghost sends back (the owner and its ghosts have the same flags, so the
+// receiver reads what was sent)
+inline int PairSPHImpact::reverse_columns(int i, bool lvm_by_row) const
+{
+  if (!lvm_by_row || row_wants_lvm(rows[i])) return reverse_count;
   return Column::LV - Column::L;
 }
 
@@ -846,8 +850,9 @@ int PairSPHImpact::pack_reverse_comm(int n, int first, double *buf)
 {
   double **state = fix->state;
   int m = 0;
+  const bool lvm_by_row = reverse_lvm_by_row();
   for (int i = first; i < first + n; i++) {
-    const int count = reverse_columns(i);
+    const int count = reverse_columns(i, lvm_by_row);
     for (int k = 0; k < count; k++) buf[m++] = state[i][reverse_first + k];
   }
   return m;
@@ -857,9 +862,10 @@ void PairSPHImpact::unpack_reverse_comm(int n, int *list, double *buf)
 {
   double **state = fix->state;
   int m = 0;
+  const bool lvm_by_row = reverse_lvm_by_row();
   for (int ii = 0; ii < n; ii++) {
     double *s = state[list[ii]];
-    const int count = reverse_columns(list[ii]);
+    const int count = reverse_columns(list[ii], lvm_by_row);
     for (int k = 0; k < count; k++) {
       const int column = reverse_first + k;
       if (column == Column::VSIG)

@@ -62,8 +62,8 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   std::vector<int> type_material;     // atom type -> index into materials
   FixSPHImpact *fix;
   int reverse_first, reverse_count;   // columns the reverse communication carries
-  bool reverse_lvm_by_row = false;    // gradient pass with failure: LV, M only where summed
-  int reverse_columns(int i) const;
+  int reverse_columns(int i, bool lvm_by_row) const;
+  bool reverse_lvm_by_row() const;
 
   // What both passes need of a pair within the kernel support.
   struct PairGeometry {
@@ -125,9 +125,11 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   };
   static_assert(sizeof(PairRow) == 192, "PairRow: three cache lines");
   PairRow *rows = nullptr;
-  // with failure (and no correction): an intact particle with a tensile principal stress, the only
-  // one that can leave out a neighbour and so sums LV and M
-  static bool row_wants_lvm(const PairRow &row) { return !row.failed && !row.has_no_tension; }
+  // with failure (and no correction): only a particle that can leave out a neighbour sums LV and M
+  static bool row_wants_lvm(const PairRow &row)
+  {
+    return canLeaveOutNeighbours(row.failed, row.has_no_tension);
+  }
   double (*A_compressive)[6] = nullptr;    // per atom, the compressive part of A, when computed
   int max_rows = 0;
   void grow_rows(int nall);

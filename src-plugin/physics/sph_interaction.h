@@ -166,9 +166,15 @@ inline bool hasNoTension(const double *sigma)
 // which is then all of it), so its density must see the same neighbours, or its energy follows
 // pair work at constant density and it leaves its isentrope (cooling below 0 K next to receding
 // debris, heating next to debris pushed into it). The rule does not depend on the pair's motion.
+// Can particle a leave out any neighbour (intact, with a tensile principal stress)? Only such a
+// particle needs LV and M summed for its renormalised gradient.
+inline bool canLeaveOutNeighbours(bool a_failed, bool a_has_no_tension)
+{
+  return !a_failed && !a_has_no_tension;
+}
 inline bool leavesOutOfGradient(bool a_failed, bool a_has_no_tension, bool b_failed)
 {
-  return b_failed && !a_failed && !a_has_no_tension;
+  return b_failed && canLeaveOutNeighbours(a_failed, a_has_no_tension);
 }
 
 }    // namespace SPHImpact

@@ -41,9 +41,9 @@ def first_difference(a, b):
 def failed_count(frame):
     # the deck's dump ends with the failed flag (f_damage[1] is the damage, the last column)
     lines = frame.splitlines()
-    columns = next(line for line in lines if line.startswith("ITEM: ATOMS")).split()[2:]
-    rows = lines[lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1:]
-    damage = columns.index("f_damage[1]")
+    header = next(n for n, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    damage = lines[header].split()[2:].index("f_damage[1]")
+    rows = lines[header + 1:]
     return sum(float(row.split()[damage]) >= 1.0 for row in rows)
 
 

@@ -178,6 +178,10 @@ TEST(LeavesOutOfGradient, OnlyAnIntactParticleInTensionLeavesOutAFailedNeighbour
   EXPECT_FALSE(leavesOutOfGradient(false, false, false));   // intact neighbour
   EXPECT_FALSE(leavesOutOfGradient(true, false, true));     // failed particles count everything
   EXPECT_FALSE(leavesOutOfGradient(true, true, false));
+  // the particles that can leave out a neighbour are those that leave out a failed one
+  for (bool failed : {false, true})
+    for (bool no_tension : {false, true})
+      EXPECT_EQ(canLeaveOutNeighbours(failed, no_tension), leavesOutOfGradient(failed, no_tension, true));
 }
 
 TEST(ArtificialStressFactor, FiniteForMaterialExpandedFiftyTimes)
