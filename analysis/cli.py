@@ -8,6 +8,7 @@
     matrix   all of the above for every case folder of a glob: table and trend plots
     readout  are the answers converged in simulated time (over the last frames of the dump)?
     resolution  one case at several spacings: per answer its extrapolation or spread
+    uncertainty a preset's answers with their uncertainty (spacing, plate edges, round-off)
     validate the answers of a run matrix against independent references: doc/validation.md
 
 A CASE is a folder with log.lammps and a dump (dump.sphere_plate or the only dump* file), or a
@@ -25,6 +26,7 @@ from analysis.case import AnalysisError, load_case
 from analysis.dumpio import DumpFormatError
 from analysis.table import key_values, to_json, write_markdown
 
+REPO = Path(__file__).resolve().parents[1]
 DESCRIPTION = "Post-processing of sph-impact runs (crater, ejecta, witness plates, debris cloud)."
 
 
@@ -170,6 +172,24 @@ def build_parser() -> argparse.ArgumentParser:
                    help="largest relative change of the last refinement called converged (0.02)")
     p.add_argument("--preset-dx", type=float, default=0.125,
                    help="spacing (mm) whose bias is reported (0.125, the quick preset)")
+    p.add_argument("--json", action="store_true", help="print the results as JSON")
+    p = sub.add_parser("uncertainty", help="a preset's answers with their uncertainty: spacing, "
+                       "plate edges, round-off",
+                       description="Read analysis/answers.json of each case (or answers files): "
+                       "per answer the estimate of the converged value and its combined "
+                       "uncertainty from the resolution study (the case's own, else the biases "
+                       "of the studied cases transferred), the plate-size study's edge bias and "
+                       "the regression's round-off spread (doc/analysis.md, section Uncertainty).")
+    p.add_argument("cases", nargs="+", help="case folders or answers files of one preset")
+    p.add_argument("--resolution", default=str(REPO / "doc" / "data" / "resolution"),
+                   help="resolution study: <case>/dx<dx>.json (the repository's doc/data/resolution)")
+    p.add_argument("--plate", default=str(REPO / "doc" / "data" / "plate"),
+                   help="plate-size study: <case>/side<side>_<held|free>.json (doc/data/plate)")
+    p.add_argument("--reference", default=str(REPO / "tests" / "regression" / "quick_reference.json"),
+                   help="regression tolerances, 3 x the measured round-off spread "
+                   "(tests/regression/quick_reference.json)")
+    p.add_argument("--preset-dx", type=float, default=0.125,
+                   help="the preset's spacing (mm) in the resolution study (0.125, quick)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("matrix", help="every case folder of a glob: table and trend plots",
                        description="Analyse every case folder matching the patterns (quote them: "
@@ -354,6 +374,13 @@ def _resolution(args) -> int:
     return 0
 
 
+def _uncertainty(args) -> int:
+    from analysis.uncertainty import markdown, uncertainty
+    result = uncertainty(args.cases, args.resolution, args.plate, args.reference, args.preset_dx)
+    print(to_json(result) if args.json else markdown(result), end="")
+    return 0
+
+
 COMMANDS = {"crater": _crater, "ejecta": _ejecta, "witness": _witness, "cloud": _cloud,
             "all": _all, "readout": _readout}
 
@@ -367,6 +394,8 @@ def main(argv=None) -> int:
             return _validate(args)
         if args.command == "resolution":
             return _resolution(args)
+        if args.command == "uncertainty":
+            return _uncertainty(args)
         _print(args, COMMANDS[args.command](args))
     except (DumpFormatError, AnalysisError, OSError, ValueError) as err:
         _warn(args.command)

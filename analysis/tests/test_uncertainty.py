@@ -1,0 +1,170 @@
+"""Tests of analysis/uncertainty.py on machined studies: a resolution study of two cases whose
+answers follow f = f0 + k dx exactly (so the estimate and each preset bias are known), a plate-size
+study with a known edge bias, and the regression's tolerances."""
+import json
+import math
+
+import pytest
+
+from analysis.case import AnalysisError
+from analysis.cli import main
+from analysis.uncertainty import uncertainty
+
+DX = [0.125, 0.1, 0.083333]
+# case -> (thickness, {answer: (limit f0, slope k)}): every answer linear in dx
+STUDIED = {
+    "v3_t1": (1.0, {"crater_diameter_mm": (3.0, 4.0), "front_ejecta_mass_mg": (2.0, 16.0)}),
+    "v7_t1": (1.0, {"crater_diameter_mm": (5.0, -4.0), "front_ejecta_mass_mg": (7.0, 8.0),
+                    "hole_diameter_mm": (4.0, -2.0)}),
+}
+
+
+def answers(case, thickness, dx, values, perforated=True):
+    a = {"case": case, "thickness_mm": thickness, "dx_mm": dx, "perforated": perforated}
+    a.update(values)
+    return a
+
+
+@pytest.fixture
+def studies(tmp_path):
+    resolution = tmp_path / "resolution"
+    for case, (thickness, laws) in STUDIED.items():
+        (resolution / case).mkdir(parents=True)
+        for dx in DX:
+            values = {name: f0 + k * dx for name, (f0, k) in laws.items()}
+            (resolution / case / f"dx{dx:g}.json").write_text(
+                json.dumps(answers(case, thickness, dx, values)))
+    plate = tmp_path / "plate"
+    (plate / "v3_t1").mkdir(parents=True)
+    # the 8 mm plate 10 % above the 20 mm one in the crater, 20 % below in the front ejecta
+    (plate / "v3_t1" / "side8_held.json").write_text(json.dumps(answers(
+        "v3_t1", 1.0, 0.125, {"crater_diameter_mm": 3.3, "front_ejecta_mass_mg": 2.4})))
+    (plate / "v3_t1" / "side20_held.json").write_text(json.dumps(answers(
+        "v3_t1", 1.0, 0.125, {"crater_diameter_mm": 3.0, "front_ejecta_mass_mg": 3.0})))
+    (plate / "v3_t1" / "side12_free.json").write_text("{}")       # other plates are ignored
+    reference = tmp_path / "reference.json"
+    reference.write_text(json.dumps({"tolerances": {
+        "crater_diameter_mm": {"abs": 0.12}, "front_ejecta_mass_mg": {"rel": 0.06, "abs": 0.03}}}))
+    return tmp_path
+
+
+def preset_file(root, case, thickness, values, perforated=True, readout=None):
+    path = root / f"{case}.json"
+    path.write_text(json.dumps(answers(case, thickness, 0.125, values, perforated)))
+    if readout is not None:
+        (root / f"{case}.readout.json").write_text(json.dumps(readout))
+    return path
+
+
+def run(root, cases):
+    return uncertainty(cases, root / "resolution", root / "plate", root / "reference.json")
+
+
+def test_studied_case_combines_its_own_estimate_edges_and_roundoff(studies):
+    case = preset_file(studies, "v3_t1", 1.0, {"crater_diameter_mm": 3.5,
+                                               "front_ejecta_mass_mg": 4.0})
+    a = run(studies, [case])["cases"]["v3_t1"]["answers"]["crater_diameter_mm"]
+    assert a["spacing_method"] == "studied"
+    # f = 3 + 4 dx is first order: the extrapolation recovers 3 and is 4 x 0.083333 from the finest
+    assert a["estimate"] == pytest.approx(3.0, rel=1e-6)
+    assert a["spacing_uncertainty"] == pytest.approx(4 * 0.083333, rel=1e-5)
+    assert a["edge_bias"] == pytest.approx(0.1) and a["edge_from"] == "v3_t1"
+    assert a["roundoff"] == pytest.approx(0.04)
+    expected = math.sqrt((4 * 0.083333) ** 2 + (0.1 * 3.0) ** 2 + 0.04 ** 2)
+    assert a["uncertainty"] == pytest.approx(expected, rel=1e-5)
+    assert a["low"] == pytest.approx(3.0 - expected, rel=1e-5)
+    assert a["high"] == pytest.approx(3.0 + expected, rel=1e-5)
+
+
+def test_other_case_gets_the_studied_biases_transferred(studies):
+    case = preset_file(studies, "v5_t1", 1.0, {"front_ejecta_mass_mg": 6.0})
+    a = run(studies, [case])["cases"]["v5_t1"]["answers"]["front_ejecta_mass_mg"]
+    assert a["spacing_method"] == "transferred"
+    assert a["transferred_from"] == ["v3_t1", "v7_t1"]
+    # preset biases: v3_t1 (2 + 16 x 0.125 - 2) / 2 = 1.0, v7_t1 (8 / 7 - 1) = 1 / 7; the
+    # interval runs from 6 / 2 to the preset's 6 itself
+    assert a["estimate"] == pytest.approx((3.0 + 6.0) / 2, rel=1e-9)
+    assert a["spacing_uncertainty"] == pytest.approx((6.0 - 3.0) / 2, rel=1e-9)
+    assert a["edge_bias"] == pytest.approx(-0.2)
+    assert a["roundoff"] == pytest.approx(0.02 * 6.0)
+
+
+def test_biases_come_from_cases_alike_in_perforation(studies):
+    # v7_t1 is not perforated at the preset spacing: a plate that is not takes its bias only
+    folder = studies / "resolution" / "v7_t1"
+    for path in folder.glob("dx*.json"):
+        a = json.loads(path.read_text())
+        a["perforated"] = False
+        path.write_text(json.dumps(a))
+    case = preset_file(studies, "v5_t4", 4.0, {"front_ejecta_mass_mg": 6.0}, perforated=False)
+    a = run(studies, [case])["cases"]["v5_t4"]["answers"]["front_ejecta_mass_mg"]
+    assert a["transferred_from"] == ["v7_t1"]
+    low, high = 6.0 / (8.0 / 7.0), 6.0
+    assert a["estimate"] == pytest.approx((low + high) / 2, rel=1e-9)
+    assert a["spacing_uncertainty"] == pytest.approx((high - low) / 2, rel=1e-9)
+    # a perforated case keeps v3_t1's, the only perforated one
+    case = preset_file(studies, "v5_t1", 1.0, {"front_ejecta_mass_mg": 6.0})
+    assert run(studies, [case])["cases"]["v5_t1"]["answers"]["front_ejecta_mass_mg"][
+        "transferred_from"] == ["v3_t1"]
+
+
+def test_thickness_without_an_edge_study_takes_the_largest_measured_bias(studies):
+    case = preset_file(studies, "v5_t4", 4.0, {"crater_diameter_mm": 4.0,
+                                               "front_ejecta_mass_mg": 6.0})
+    got = run(studies, [case])["cases"]["v5_t4"]["answers"]
+    assert got["crater_diameter_mm"]["edge_bias"] == pytest.approx(0.1)
+    assert got["front_ejecta_mass_mg"]["edge_bias"] == pytest.approx(-0.2)
+
+
+def test_no_hole_stays_zero_and_unmeasured_answers_are_reported_as_such(studies):
+    case = preset_file(studies, "v1_t1", 1.0, {"crater_diameter_mm": 2.0,
+                                               "hole_diameter_mm": None}, perforated=False)
+    got = run(studies, [case])["cases"]["v1_t1"]["answers"]
+    assert got["hole_diameter_mm"]["preset"] == 0.0
+    # v7_t1's hole has a bias, but a relative bias cannot move a hole of 0
+    assert got["hole_diameter_mm"]["spacing_method"] == "none"
+    assert got["hole_diameter_mm"]["estimate"] == 0.0
+    assert got["rear_ejecta_mass_mg"]["preset"] is None
+    assert got["rear_ejecta_mass_mg"]["uncertainty"] is None
+
+
+def test_low_end_is_cut_at_zero(studies):
+    # the round-off floor (0.04 mm) is larger than a crater of 0.02 mm
+    case = preset_file(studies, "v9_t2", 2.0, {"crater_diameter_mm": 0.02})
+    a = run(studies, [case])["cases"]["v9_t2"]["answers"]["crater_diameter_mm"]
+    assert a["uncertainty"] > a["estimate"] and a["low"] == 0.0
+
+
+def test_readout_trend_is_reported_and_marked(studies, capsys):
+    readout = {"quantities": {"front_ejecta_mass_mg": {"converged": False, "trend_per_us": 1.5},
+                              "crater_diameter_mm": {"converged": True, "trend_per_us": 0.01}}}
+    case = preset_file(studies, "v5_t1", 1.0, {"crater_diameter_mm": 4.0,
+                                               "front_ejecta_mass_mg": 6.0}, readout=readout)
+    got = run(studies, [case])["cases"]["v5_t1"]["answers"]
+    # the kept form: a folder with answers.json and readout.json
+    (studies / "kept").mkdir()
+    (studies / "kept" / "answers.json").write_text(case.read_text())
+    (studies / "kept" / "readout.json").write_text(json.dumps(readout))
+    assert run(studies, [studies / "kept"])["cases"]["v5_t1"]["answers"] == got
+    assert got["front_ejecta_mass_mg"]["trend_per_us"] == 1.5
+    assert got["front_ejecta_mass_mg"]["time_converged"] is False
+    assert got["crater_diameter_mm"]["time_converged"] is True
+    assert main(["uncertainty", str(case), "--resolution", str(studies / "resolution"),
+                 "--plate", str(studies / "plate"), "--reference",
+                 str(studies / "reference.json")]) == 0
+    table = capsys.readouterr().out
+    row = next(line for line in table.splitlines() if line.startswith("| v5_t1"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[4].startswith("6 -> ") and cells[4].endswith("t*")      # front ejecta
+    assert not cells[2].endswith("*")                                     # crater
+
+
+def test_bad_input_is_refused_with_the_file(studies, capsys):
+    case = preset_file(studies, "v5_t1", 1.0, {"crater_diameter_mm": 4.0})
+    with pytest.raises(AnalysisError, match="given twice"):
+        run(studies, [case, case])
+    assert main(["uncertainty", str(studies / "missing.json"), "--resolution",
+                 str(studies / "resolution"), "--plate", str(studies / "plate")]) == 1
+    assert "missing.json: no answers" in capsys.readouterr().err
+    with pytest.raises(AnalysisError, match="no such resolution"):
+        uncertainty([case], studies / "nowhere")

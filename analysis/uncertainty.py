@@ -1,0 +1,271 @@
+"""The uncertainty of a preset's answers: particle spacing, plate edges and round-off.
+
+    python3 -m analysis uncertainty <cases> [--resolution DIR] [--plate DIR] [--reference FILE]
+
+A case is a finished case folder (<case>/analysis/answers.json), a folder with answers.json (the
+quick matrix kept in doc/data/quick_quarter/<case>/) or an answers file. For each answer of the study
+(resolution.QUANTITIES: crater, hole, front and rear ejecta, the largest scar on each witness
+plate, the rear cloud's leading edge) the value q of the preset run gets an estimate f of the
+converged answer and a combined uncertainty U from three measured sources:
+
+* **spacing** (the resolution study, `analysis resolution`, one folder per case under DIR with an
+  answers file per spacing, doc/data/resolution/<case>/dx<dx>.json):
+  * a case of the study: its estimate f (Richardson extrapolation or the finest run) and
+    uncertainty u;
+  * any other case: the relative biases b = (q_preset - f) / f measured on the studied cases for
+    that answer (those perforated at the preset spacing for a perforated case, those not for one
+    that is not, all of them if none is alike), transferred: the converged value is taken to lie
+    between q / (1 + b) for the largest and the smallest of them and q itself (b = 0: the studied
+    cases give the bias' direction and its size there, not its size here); f is the middle of
+    that interval and u its half-width.
+* **plate edges** (the plate-size study, one folder per case under DIR with
+  side<side>_<held|free>.json): e = (q_preset_plate - q_study_plate) / q_study_plate, the preset's
+  plate (8 mm, held) against the study's (20 mm, held), taken from the studied case of the same
+  plate thickness, else the largest |e| of all studied cases; it contributes |e| f.
+* **round-off**: the regression's measured spread (a third of each tolerance of
+  tests/regression/quick_reference.json, the tolerances being 3 x the largest measured spread),
+  for the answers the regression covers.
+
+U = sqrt(u^2 + (e f)^2 + u_roundoff^2): the sources are independent. Lengths and masses are
+not negative, so the interval f +- U is cut at 0 (`low`). The read-out time is not folded in: the
+answers are those at the preset's read-out time; where the case has a read-out judgment
+(the --json output of analysis readout, readout.json beside answers.json, or <stem>.readout.json
+beside an answers file <stem>.json)
+its trend per us is reported beside each answer it covers. An answer the preset does not measure
+(no hole: not perforated) and an answer that is 0 (no rear ejecta) keep the estimate 0, unless the
+resolution study of that case found otherwise: a relative bias says nothing about them.
+"""
+from __future__ import annotations
+
+import json
+import math
+import re
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from analysis.case import AnalysisError
+from analysis.resolution import QUANTITIES, resolution
+
+PRESET_PLATE = "side8_held"            # the quick preset's plate
+STUDY_PLATE = "side20_held"            # the study's plate
+# regression tolerance name -> the answer it covers
+ROUNDOFF = {"crater_diameter_mm": "crater_diameter_mm", "hole_diameter_mm": "hole_diameter_mm",
+            "front_ejecta_mass_mg": "front_ejecta_mass_mg",
+            "rear_ejecta_mass_mg": "rear_ejecta_mass_mg"}
+# read-out quantity names that match the answers
+READOUT = ("crater_diameter_mm", "hole_diameter_mm", "front_ejecta_mass_mg",
+           "rear_ejecta_mass_mg")
+
+
+@dataclass
+class AnswerUncertainty:
+    name: str
+    preset: float | None                 # the preset run's value q
+    estimate: float | None = None        # f
+    uncertainty: float | None = None     # U (combined)
+    low: float | None = None             # max(f - U, 0)
+    high: float | None = None            # f + U
+    spacing_method: str = ""             # studied | transferred | none
+    spacing_uncertainty: float | None = None
+    transferred_from: list = field(default_factory=list)
+    edge_bias: float | None = None       # e (relative)
+    edge_from: str | None = None
+    roundoff: float | None = None
+    trend_per_us: float | None = None    # read-out trend at the read-out time
+    time_converged: bool | None = None
+
+
+def load_case_answers(path: str | Path) -> tuple[dict, dict | None]:
+    """(answers, read-out judgment or None) of a case folder or an answers file."""
+    path = Path(path)
+    if path.is_dir():
+        # a run's case folder keeps them in analysis/, a kept copy (doc/data) in the folder itself
+        inner = path if (path / "answers.json").is_file() else path / "analysis"
+        answers_file, readout_file = inner / "answers.json", inner / "readout.json"
+    else:
+        answers_file, readout_file = path, path.with_name(path.stem + ".readout.json")
+    if not answers_file.is_file():
+        raise AnalysisError(f"{answers_file}: no answers (run `python3 -m analysis all` on the case, "
+                            f"or scripts/run_matrix.py --analyse)")
+    answers = json.loads(answers_file.read_text())
+    if not answers.get("case"):
+        raise AnalysisError(f"{answers_file}: no case name")
+    readout = json.loads(readout_file.read_text()) if readout_file.is_file() else None
+    return answers, readout
+
+
+def resolution_studies(root: str | Path | None, preset_dx_mm: float) -> dict:
+    """case -> resolution() verdict, for every folder of root with two spacings or more."""
+    studies = {}
+    if root is None:
+        return studies
+    root = Path(root)
+    if not root.is_dir():
+        raise AnalysisError(f"{root}: no such resolution study folder")
+    for folder in sorted(p for p in root.iterdir() if p.is_dir()):
+        files = sorted(folder.glob("dx*.json"))
+        if len(files) >= 2:
+            studies[folder.name] = resolution(files, preset_dx_mm=preset_dx_mm)
+            preset = [json.loads(f.read_text()) for f in files]
+            preset = [a for a in preset if math.isclose(a.get("dx_mm", 0.0), preset_dx_mm, rel_tol=1e-6)]
+            studies[folder.name]["perforated"] = preset[0].get("perforated") if preset else None
+    return studies
+
+
+def edge_studies(root: str | Path | None) -> dict:
+    """case -> {answer: relative edge bias of the preset plate against the study's}."""
+    studies = {}
+    if root is None:
+        return studies
+    root = Path(root)
+    if not root.is_dir():
+        raise AnalysisError(f"{root}: no such plate-size study folder")
+    for folder in sorted(p for p in root.iterdir() if p.is_dir()):
+        preset, study = folder / f"{PRESET_PLATE}.json", folder / f"{STUDY_PLATE}.json"
+        if not (preset.is_file() and study.is_file()):
+            continue
+        a, b = json.loads(preset.read_text()), json.loads(study.read_text())
+        biases = {}
+        for name in QUANTITIES:
+            q, ref = _value(a, name), _value(b, name)
+            if q is not None and ref:
+                biases[name] = (q - ref) / ref
+        studies[folder.name] = {"thickness_mm": a.get("thickness_mm"), "biases": biases}
+    return studies
+
+
+def roundoff_spreads(reference: str | Path | None) -> dict:
+    """answer -> (relative, absolute) measured round-off spread of the regression."""
+    if reference is None:
+        return {}
+    tolerances = json.loads(Path(reference).read_text())["tolerances"]
+    return {answer: (tolerances[name].get("rel", 0.0) / 3.0, tolerances[name].get("abs", 0.0) / 3.0)
+            for name, answer in ROUNDOFF.items() if name in tolerances}
+
+
+def _value(answers: dict, name: str) -> float | None:
+    value = answers.get(name)
+    if name == "hole_diameter_mm" and value is None and answers.get("perforated") is False:
+        return 0.0          # not perforated: no hole
+    return None if value is None or (isinstance(value, float) and math.isnan(value)) else value
+
+
+def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, roundoff: dict,
+                       readout: dict | None) -> AnswerUncertainty:
+    case = answers["case"]
+    q = _value(answers, name)
+    result = AnswerUncertainty(name, q)
+    if q is None:
+        result.spacing_method = "none"
+        return result
+    # spacing
+    own = studies.get(case, {}).get("quantities", {}).get(name)
+    if own is not None and own["method"] != "missing":
+        f, u = own["value"], own["uncertainty"]
+        result.spacing_method = "studied"
+    else:
+        biases = [(c, s["quantities"][name]["preset_bias"]) for c, s in sorted(studies.items())
+                  if c != case and s["quantities"].get(name, {}).get("preset_bias") is not None
+                  and s["quantities"][name]["preset_bias"] > -0.99]   # -1: a limit at infinity
+        # a perforated plate's biases for a perforated plate, a cratered one's for a cratered one
+        alike = [(c, b) for c, b in biases if studies[c].get("perforated") == answers.get("perforated")]
+        biases = alike or biases
+        if not biases or q == 0.0:
+            # a relative bias says nothing about an answer that is 0 (no hole, no rear ejecta)
+            f, u = q, None
+            result.spacing_method = "none"
+        else:
+            # the studied cases give the direction and the size of the bias there, not its size
+            # here: the interval also holds the preset's value itself (b = 0)
+            candidates = [q] + [q / (1.0 + b) for _, b in biases]
+            f = 0.5 * (max(candidates) + min(candidates))
+            u = 0.5 * (max(candidates) - min(candidates))
+            result.spacing_method = "transferred"
+            result.transferred_from = [c for c, _ in biases]
+    result.estimate = f
+    result.spacing_uncertainty = u
+    # edges
+    same = [c for c, s in edges.items()
+            if s["thickness_mm"] == answers.get("thickness_mm") and name in s["biases"]]
+    if same:
+        result.edge_from = same[0]
+        result.edge_bias = edges[same[0]]["biases"][name]
+    else:
+        known = [(abs(s["biases"][name]), c) for c, s in edges.items() if name in s["biases"]]
+        if known:
+            _, result.edge_from = max(known)
+            result.edge_bias = edges[result.edge_from]["biases"][name]
+    # round-off
+    if name in roundoff:
+        rel, absolute = roundoff[name]
+        result.roundoff = max(rel * abs(q), absolute) if q else 0.0
+    parts = [u or 0.0, abs(result.edge_bias or 0.0) * abs(f), result.roundoff or 0.0]
+    if u is not None or result.edge_bias is not None or result.roundoff is not None:
+        result.uncertainty = math.sqrt(sum(p * p for p in parts))
+        result.low = max(f - result.uncertainty, 0.0)
+        result.high = f + result.uncertainty
+    if readout is not None and name in READOUT:
+        judged = readout.get("quantities", {}).get(name)
+        if judged is not None:
+            result.trend_per_us = judged.get("trend_per_us")
+            result.time_converged = judged.get("converged")
+    return result
+
+
+def uncertainty(cases: list, resolution_root=None, plate_root=None, reference=None,
+                preset_dx_mm: float = 0.125) -> dict:
+    studies = resolution_studies(resolution_root, preset_dx_mm)
+    edges = edge_studies(plate_root)
+    roundoff = roundoff_spreads(reference)
+    rows = {}
+    for path in cases:
+        answers, readout = load_case_answers(path)
+        if answers["case"] in rows:
+            raise AnalysisError(f"case {answers['case']} given twice ({path})")
+        rows[answers["case"]] = {
+            "perforated": answers.get("perforated"),
+            "time_us": answers.get("time_us"),
+            "answers": {name: asdict(answer_uncertainty(name, answers, studies, edges, roundoff,
+                                                        readout)) for name in QUANTITIES}}
+    ordered = dict(sorted(rows.items(), key=lambda item: _case_key(item[0])))
+    return {"preset_dx_mm": preset_dx_mm, "studied_spacing": sorted(studies),
+            "studied_edges": sorted(edges), "cases": ordered}
+
+
+def _case_key(case: str):
+    match = re.fullmatch(r"v([0-9.]+)_t([0-9.]+)", case)
+    return (float(match[2]), float(match[1])) if match else (math.inf, case)
+
+
+SHORT = {"crater_diameter_mm": "crater (mm)", "hole_diameter_mm": "hole (mm)",
+         "front_ejecta_mass_mg": "front ejecta (mg)", "rear_ejecta_mass_mg": "rear ejecta (mg)",
+         "front_wp_largest_scar_mm": "front scar (mm)", "rear_wp_largest_scar_mm": "rear scar (mm)",
+         "rear_leading_edge_velocity_km_s": "rear edge (km/s)"}
+
+
+def _cell(a: dict) -> str:
+    if a["preset"] is None:
+        return "-"
+    if a["preset"] == 0.0 and not a["estimate"]:
+        return "0"
+    if a["uncertainty"] is None:
+        return f"{a['preset']:.3g} (no estimate)"
+    mark = {"studied": "", "transferred": "t", "none": "q"}[a["spacing_method"]]
+    moving = "*" if a["time_converged"] is False else ""
+    return f"{a['preset']:.3g} -> {a['estimate']:.3g} +- {a['uncertainty']:.2g}{mark}{moving}"
+
+
+def markdown(result: dict) -> str:
+    """One row per case: each answer as `preset -> estimate +- U`."""
+    head = ["case", "perforated"] + [SHORT[name] for name in QUANTITIES]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for case, row in result["cases"].items():
+        cells = [case, {True: "yes", False: "no"}.get(row["perforated"], "-")]
+        cells += [_cell(row["answers"][name]) for name in QUANTITIES]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    lines.append("`q -> f +- U`: the preset's value, the estimate of the converged answer and its "
+                 "combined uncertainty (spacing, plate edges, round-off). t: spacing bias "
+                 f"transferred from the studied cases ({', '.join(result['studied_spacing'])}); "
+                 "q: no spacing estimate; *: still moving at the read-out time (analysis readout).")
+    return "\n".join(lines) + "\n"
