@@ -55,21 +55,26 @@ of a ring,
 
     z_fl(r_k) = median over the non-empty cells (k, s) of max z of B in the cell,
 
-and the floor is its deepest ring among the rings with at least 3 non-empty cells
-(FLOOR_MIN_CELLS):
+and the floor is its deepest ring among the rings from ring 2 on (FLOOR_FIRST_RING: r >= 1.5 w)
+with at least 3 non-empty cells (FLOOR_MIN_CELLS):
 
-    z_floor = min_k z_fl(r_k),       crater depth d = z_front - z_floor      (crater_depth_mm)
+    z_floor = min_{k >= 2} z_fl(r_k),    crater depth d = z_front - z_floor      (crater_depth_mm)
 
 Why this estimator: the highest particle of a cell is the surface there, as for z_top; the median
 over the sectors makes a ring's floor height independent of particles left loose above the
 floor in fewer than half of its cells (a mean moves by their height / the cells); the 3-cell
 minimum leaves out ring 0, which on the lattice is one column (one cell), so that a single stray
 or missing particle on the axis cannot set the depth; and the deepest ring, not ring 0, finds the
-floor wherever it is deepest.
-Fast debris leaving the floor is not in B at all (body_speed). Leaving ring 0 out costs about
-0.75 w^2 / rho on a floor of radius of curvature rho (ring 1's median lies between its columns at
-r = w and sqrt(2) w): 0.01 mm for w = 0.125 mm, rho = 1.2 mm. Both z_front and z_floor are
-particle centres.
+floor wherever it is deepest. Rings 0 and 1 are left out because the few lattice columns on and
+next to the axis are driven ahead of the floor into a channel 2 to 3 spacings wide (measured on
+the quick matrix: on the 4 mm plate at 3 km/s the quarter model's corner column, mirrored into
+ring 1's four cells, reached 3.7 mm against a bowl 1.0 mm deep). On the quarter model's offset
+lattice the column next to the axis is four cells of ring 1, so the 3-cell minimum alone does not
+leave it out.
+Fast debris leaving the floor is not in B at all (body_speed). Leaving rings 0 and 1 out costs
+about 5 w^2 / (2 rho) on a floor of radius of curvature rho (ring 2's median is a column at r =
+sqrt(5) w on the full model's lattice): 0.03 mm for w = 0.125 mm, rho = 1.2 mm, a quarter of a
+spacing. Both z_front and z_floor are particle centres.
 
 The depth is only defined for an unperforated plate; otherwise it is NaN and
 `crater_depth_status` (depth_status) says why:
@@ -77,7 +82,7 @@ The depth is only defined for an unperforated plate; otherwise it is NaN and
     measured       d >= dx/2
     perforated     the plate is perforated (above): there is no floor
     too_shallow    d < dx/2: no crater the lattice can resolve (a flat plate gives d = 0)
-    no_floor       no ring of r <= r_max has 3 non-empty cells of B
+    no_floor       no ring k >= 2 of r <= r_max has 3 non-empty cells of B
 
 In `CraterResult.summary()` (the JSON answers) every value that is not defined here (depth, rear
 crater diameter, lip height, bulge diameter) is None, JSON null, never NaN or inf.
@@ -210,6 +215,7 @@ DEPTH_PERFORATED = "perforated"          # no floor: the plate is open along the
 DEPTH_TOO_SHALLOW = "too_shallow"        # the floor is less than dx/2 below z_front
 DEPTH_NO_FLOOR = "no_floor"              # no ring has FLOOR_MIN_CELLS cells of the plate body
 FLOOR_MIN_CELLS = 3                      # a single cell (a stray particle) never sets the floor
+FLOOR_FIRST_RING = 2                     # rings 0 and 1 (r < 1.5 w): the axial channel (docstring)
 
 
 def radial_profile(x, y, z, axis, width: float, r_max: float, sectors: int = 16,
@@ -290,10 +296,12 @@ def find_ridge(profile: Profile, dx: float) -> Ridge:
     return Ridge(True, radius, top, float(profile.r[kb]), float(z[kb]))
 
 
-def crater_floor(floor: Profile, min_cells: int = FLOOR_MIN_CELLS) -> tuple[float, float]:
-    """(z_floor, radius of its ring): the lowest ring of the floor profile among the rings with at
-    least min_cells non-empty sector cells; (NaN, NaN) when no ring has that many."""
+def crater_floor(floor: Profile, min_cells: int = FLOOR_MIN_CELLS,
+                 first_ring: int = FLOOR_FIRST_RING) -> tuple[float, float]:
+    """(z_floor, radius of its ring): the lowest ring of the floor profile among the rings from
+    first_ring on with at least min_cells non-empty sector cells; (NaN, NaN) when there is none."""
     usable = (floor.cells >= min_cells) & np.isfinite(floor.z)
+    usable[:first_ring] = False
     if not usable.any():
         return math.nan, math.nan
     k = np.flatnonzero(usable)[int(np.argmin(floor.z[usable]))]

@@ -69,12 +69,25 @@ def test_front_crater_depth_ignores_debris_residue_and_stray_particles(tmp_path)
 
 
 def test_front_crater_depth_of_a_dent(tmp_path):
-    # columns pushed back by u(r) = H (1 - r^2/R^2): the floor is the surface at rings 1 (r = dx,
-    # sqrt(2) dx: the median of their 8 cells), H (1 - 1.5 dx^2 / R^2) below z_front
+    # columns pushed back by u(r) = H (1 - r^2/R^2): the floor is the surface at ring 2, the first
+    # one used (r = 2 dx, sqrt(5) dx, sqrt(8) dx: the median of its 16 cells is a sqrt(5) dx
+    # column), H (1 - 5 dx^2 / R^2) below z_front
     height, radius = 0.3e-3, 1.5e-3
     result = measure_crater(_case(tmp_path, dished_plate(height, radius)))
     assert result.depth_status == DEPTH_MEASURED and not result.perforated
-    assert result.depth == pytest.approx(height * (1 - 1.5 * DX ** 2 / radius ** 2), abs=0.01 * DX)
+    assert result.depth == pytest.approx(height * (1 - 5 * DX ** 2 / radius ** 2), abs=0.01 * DX)
+
+
+def test_axial_channel_does_not_set_the_depth(tmp_path):
+    # the dent above with its axis column and the eight columns of ring 1 around it driven 10
+    # spacings further in (the axial channel; on the quarter model's offset lattice ring 1 is the
+    # corner column, mirrored into four cells)
+    height, radius = 0.3e-3, 1.5e-3
+    plate = dished_plate(height, radius)
+    r = np.hypot(plate["x"], plate["y"])
+    plate["z"] = np.where(r < 1.5 * DX, plate["z"] - 10 * DX, plate["z"])
+    result = measure_crater(_case(tmp_path, plate))
+    assert result.depth == pytest.approx(height * (1 - 5 * DX ** 2 / radius ** 2), abs=0.01 * DX)
 
 
 @pytest.mark.parametrize("height", [0.0, 0.03e-3])
