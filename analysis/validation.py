@@ -68,9 +68,11 @@ def case_root(matrix_dir: Path, resolution: str) -> Path:
 def read_cases(matrix_dir: str | Path, resolution: str = "quick") -> list[Case]:
     root = case_root(Path(matrix_dir), resolution)
     cases = []
-    for path in sorted(root.glob("*/analysis/answers.json")):
+    # a run's case folders keep their answers in analysis/, a kept copy (doc/data) in the folder
+    paths = sorted(root.glob("*/analysis/answers.json")) or sorted(root.glob("*/answers.json"))
+    for path in paths:
         answers = json.loads(path.read_text())
-        name = path.parent.parent.name
+        name = path.parent.parent.name if path.parent.name == "analysis" else path.parent.name
         speed, thickness = speed_and_thickness(name)
         if math.isnan(speed):
             speed = answers.get("impact_speed_km_s", math.nan)
@@ -78,7 +80,7 @@ def read_cases(matrix_dir: str | Path, resolution: str = "quick") -> list[Case]:
             thickness = answers.get("thickness_mm", math.nan)
         cases.append(Case(name, float(speed), float(thickness), answers))
     if not cases:
-        raise FileNotFoundError(f"no {root}/<case>/analysis/answers.json: run "
+        raise FileNotFoundError(f"no {root}/<case>/analysis/answers.json (nor <case>/answers.json): run "
                                 f"scripts/run_matrix.py --analyse first")
     cases.sort(key=lambda c: (c.thickness, c.speed))
     return cases
@@ -670,7 +672,7 @@ def write_report(matrix_dir: str | Path, out: str | Path = "doc/validation.md",
       f"{'' if resolution == 'quick' else ' --resolution ' + resolution} --out {out} "
       f"--images {images}{' --planar' if planar else ''}` (analysis/validation.py) from "
       f"{len(cases)} cases of `{case_root(matrix_dir, resolution)}` "
-      f"(`<case>/analysis/answers.json`): spacing {', '.join(f'{x:g}' for x in dx)} mm, plate "
+      f"(the `answers.json` of each case): spacing {', '.join(f'{x:g}' for x in dx)} mm, plate "
       f"side {presets.get('side_mm', '?')} mm, answers read at {_span(times)} us, symmetry "
       f"{', '.join(symmetry)}. Everything above "
       f"the hand-written section is regenerated; the references are computed by "

@@ -275,6 +275,15 @@ def test_cases_from_folder_names(tmp_path):
                                                                ("v5_t2", 5.0, 2.0)]
 
 
+def test_cases_from_a_kept_copy(tmp_path):
+    # doc/data/quick_quarter/<case>/answers.json: the answers without their run
+    for name in ("v5_t2", "v3_t1"):
+        (tmp_path / "kept" / name).mkdir(parents=True)
+        (tmp_path / "kept" / name / "answers.json").write_text(
+            json.dumps(_answers(name, True, 0.5, 2.0)))
+    assert [c.name for c in read_cases(tmp_path / "kept")] == ["v3_t1", "v5_t2"]
+
+
 def test_limit_speed_verdict_uses_the_same_thickness_scatter_as_the_case_margin():
     # a 2 mm plate intact at 5 km/s and perforated at 7 km/s: the equation's limit is 3.22 km/s.
     # At 5 km/s t/t_perf = 2 / (1.8 P_inf(5)) = 0.746, inside +-30 % of 1, so the bracket (5, 7]

@@ -5,8 +5,10 @@ come from the measured spread between rank counts (doc/impact_decks.md, "Regress
 reference values are the matrix run on 1 rank, this test runs on 2, so it checks a code change and
 the rank-count independence at once.
 
-CI runs the thinnest plate at three speeds (1, 5 and 10 km/s, about 6 minutes on 2 cores). The whole
-matrix on demand (about an hour and a half on 2 cores):
+The references are the quarter model (the reference's "symmetry", scripts/run_matrix.py --symmetry):
+the quick preset's model since issue 14 (doc/impact_decks.md, "The quick matrix"). CI runs the
+thinnest plate at 1, 3, 5 and 10 km/s and the 2 mm plate at 5 km/s, at the ballistic limit (about
+4 minutes on 2 cores). The whole matrix on demand (about 20 minutes on 2 cores):
 
     SPH_IMPACT_REGRESSION=full ctest --test-dir build -R regression --output-on-failure
 """
@@ -28,7 +30,8 @@ from collect import answers  # noqa: E402
 
 REFERENCE = json.loads((REPO / "tests" / "regression" / "quick_reference.json").read_text())
 RUNNER = REPO / "scripts" / "run_matrix.py"
-SUBSET = ["v1_t1", "v5_t1", "v10_t1"]
+SUBSET = ["v1_t1", "v3_t1", "v5_t1", "v10_t1", "v5_t2"]
+SYMMETRY = REFERENCE.get("symmetry", "none")
 FULL = os.environ.get("SPH_IMPACT_REGRESSION", "") == "full"
 CASES = sorted(REFERENCE["cases"]) if FULL else SUBSET
 RANKS = int(os.environ.get("SPH_IMPACT_REGRESSION_RANKS", "2"))
@@ -37,16 +40,19 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
 
 @pytest.fixture(scope="module")
 def rerun(tmp_path_factory):
-    """All the cases in one runner call (it skips none: the folder is new)."""
+    """The cases in one runner call per plate thickness (each call runs its speeds on that plate:
+    the cases asked for, no others), all into one new folder."""
     out = tmp_path_factory.mktemp("regression")
-    speeds = sorted({speed_and_thickness(c)[0] for c in CASES})
-    thicknesses = sorted({speed_and_thickness(c)[1] for c in CASES})
-    command = [sys.executable, str(RUNNER), "--resolution", "quick", "--ranks", str(RANKS),
-               "--out", str(out), "--analyse", "--speeds", ",".join(f"{v:g}" for v in speeds),
-               "--thicknesses", ",".join(f"{t:g}" for t in thicknesses)]
-    proc = subprocess.run(command, env=ENV, capture_output=True, text=True, timeout=6 * 3600)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return out / "quick", proc.stdout
+    outputs = []
+    for thickness in sorted({speed_and_thickness(c)[1] for c in CASES}):
+        speeds = sorted(v for v, t in map(speed_and_thickness, CASES) if t == thickness)
+        command = [sys.executable, str(RUNNER), "--resolution", "quick", "--ranks", str(RANKS),
+                   "--out", str(out), "--analyse", "--symmetry", SYMMETRY,
+                   "--speeds", ",".join(f"{v:g}" for v in speeds), "--thicknesses", f"{thickness:g}"]
+        proc = subprocess.run(command, env=ENV, capture_output=True, text=True, timeout=6 * 3600)
+        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+        outputs.append(proc.stdout)
+    return out / ("quick" if SYMMETRY == "none" else f"quick_{SYMMETRY}"), "\n".join(outputs)
 
 
 def within(name: str, value, reference) -> tuple[bool, str]:
