@@ -251,7 +251,10 @@ def _cell(a: dict) -> str:
     if a["uncertainty"] is None:
         return f"{a['preset']:.3g} (no estimate)"
     mark = {"studied": "", "transferred": "t", "none": "q"}[a["spacing_method"]]
-    moving = "*" if a["time_converged"] is False else ""
+    moving = ""
+    if a["time_converged"] is False:
+        trend = a["trend_per_us"]
+        moving = f"* ({trend:+.2g}/us)" if trend is not None else "*"
     return f"{a['preset']:.3g} -> {a['estimate']:.3g} +- {a['uncertainty']:.2g}{mark}{moving}"
 
 
@@ -267,5 +270,6 @@ def markdown(result: dict) -> str:
     lines.append("`q -> f +- U`: the preset's value, the estimate of the converged answer and its "
                  "combined uncertainty (spacing, plate edges, round-off). t: spacing bias "
                  f"transferred from the studied cases ({', '.join(result['studied_spacing'])}); "
-                 "q: no spacing estimate; *: still moving at the read-out time (analysis readout).")
+                 "q: no spacing estimate; *: still moving at the read-out time (analysis readout), "
+                 "with its trend over the read-out window where the window has two frames.")
     return "\n".join(lines) + "\n"

@@ -155,7 +155,7 @@ def test_readout_trend_is_reported_and_marked(studies, capsys):
     table = capsys.readouterr().out
     row = next(line for line in table.splitlines() if line.startswith("| v5_t1"))
     cells = [c.strip() for c in row.strip("|").split("|")]
-    assert cells[4].startswith("6 -> ") and cells[4].endswith("t*")      # front ejecta
+    assert cells[4].startswith("6 -> ") and cells[4].endswith("t* (+1.5/us)")   # front ejecta
     assert not cells[2].endswith("*")                                     # crater
 
 

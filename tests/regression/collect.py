@@ -7,9 +7,12 @@ diameter, perforated, hole diameter. From the compute's last thermo row of log.l
 sph/ejecta `ej`): front and rear ejecta mass and the largest fragment mass (c_ej[2], c_ej[4],
 c_ej[6], kg -> mg), the lost mass (c_ej[10]) and the number of failed particles.
 
-Run as a script it writes the reference file from a matrix folder:
+Run as a script it writes the cases of the reference file from a matrix folder:
 
-    /usr/bin/python3 tests/regression/collect.py <matrix out>/quick > tests/regression/quick_reference.json
+    /usr/bin/python3 tests/regression/collect.py <matrix out>/quick_quarter > cases.json
+
+(only the cases: quick_reference.json keeps its other fields, "about", "symmetry", the measured
+spreads and the tolerances, which are written by hand; merge the cases into it)
 """
 from __future__ import annotations
 
