@@ -2,7 +2,7 @@
 # Set everything up (cached) and run the demo: one `quick` case of the study's matrix end to end,
 # the 1 mm A2024-T3 sphere at 3 km/s on the 1 mm A6061-T6 plate (the study's Fig. 4 and 5 case;
 # examples/impact/in.impact, 0.125 mm spacing, 8 mm plate, 4 us, the quarter model with its two
-# symmetry planes, as the quick matrix; under a minute on 2 cores), then analyse it and print its
+# symmetry planes, as the quick matrix; a minute or two on 2 cores), then analyse it and print its
 # answers; the analysis (crater section, witness plates, a picture of the debris cloud, the quarter
 # model mirrored) goes to build/demo/quick_quarter/v3_t1/analysis/.
 # Environment: SPH_IMPACT_DEMO_RANKS (MPI ranks, default: all cores), SPH_IMPACT_DEMO_SPEED (km/s,
