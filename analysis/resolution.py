@@ -8,10 +8,11 @@ values f1, f2, f3:
 
 * **monotone** (f2 - f1 and f3 - f2 non-zero and of one sign): Richardson extrapolation to
   dx = 0, f = f3 + (f3 - f2) dx3^p / (dx2^p - dx3^p), with the observed order p solved from
-  (f2 - f1) / (f3 - f2) = (dx1^p - dx2^p) / (dx2^p - dx3^p) and kept within [0.5, 2]; where
-  no order in (0.05, 20) fits (the changes do not shrink), p = 1 (first order, that of SPH
-  with shocks and failure). The uncertainty is |f - f3|: the part of the answer the finest run
-  has not reached.
+  (f2 - f1) / (f3 - f2) = (dx1^p - dx2^p) / (dx2^p - dx3^p) and kept within [0.5, 2]. The
+  uncertainty is |f - f3|: the part of the answer the finest run has not reached.
+* **diverging** (monotone, but no order in (0.05, 20) fits: the changes do not shrink, so the
+  spacings are not in the asymptotic range and an extrapolation would amplify the last change):
+  the value is f3 and the uncertainty the spread (max - min) of the three;
 * **not monotone**: the value is f3 and the uncertainty the spread (max - min) of the three.
 * **converged** when the last refinement moved the answer by at most the tolerance (relative
   to f3, default 2 %, as the read-out rule in time).
@@ -93,13 +94,18 @@ def estimate(name: str, dx_mm: list, values: list, tolerance: float = 0.02,
     f_fine = f[-1]
     if len(finest) == 3 and (f[1] - f[0]) * (f[2] - f[1]) > 0.0:
         p = observed_order(dx, f)
-        if p is None:
-            p = 1.0
+    else:
+        p = None
+    if p is not None:
         p = min(max(p, ORDER_BOUNDS[0]), ORDER_BOUNDS[1])
         result.order = p
         result.value = f[2] + (f[2] - f[1]) * dx[2] ** p / (dx[1] ** p - dx[2] ** p)
         result.uncertainty = abs(result.value - f[2])
         result.method = "extrapolated"
+    elif len(finest) == 3 and (f[1] - f[0]) * (f[2] - f[1]) > 0.0:
+        result.value = f_fine
+        result.uncertainty = max(f) - min(f)
+        result.method = "diverging"
     else:
         result.value = f_fine
         result.uncertainty = max(f) - min(f)

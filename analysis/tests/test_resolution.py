@@ -38,12 +38,14 @@ def test_order_is_bounded():
     assert q.value < 1.0 and q.uncertainty >= f[-1] - 1.0
 
 
-def test_changes_that_grow_fall_back_to_first_order():
-    # monotone but the last change is larger than the one before: no order fits
+def test_changes_that_grow_are_not_extrapolated():
+    # monotone but the last change is larger than the one before: no order fits, the spacings are
+    # not in the asymptotic range, and the spread of the three finest is the uncertainty
     f = [1.0, 1.01, 1.02, 1.2]
     q = estimate("rear_ejecta_mass_mg", DX, f)
-    assert q.method == "extrapolated" and q.order == 1.0
-    assert q.value == pytest.approx(1.2 + 0.18 * 0.0625 / (0.083333 - 0.0625), rel=1e-9)
+    assert q.method == "diverging" and q.order is None
+    assert q.value == 1.2
+    assert q.uncertainty == pytest.approx(1.2 - 1.01)
 
 
 def test_non_monotone_sequence_gives_its_spread():
