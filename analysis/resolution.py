@@ -136,6 +136,14 @@ def load_answers(folder: str | Path) -> dict:
     return answers
 
 
+def answer_value(answers: dict, name: str):
+    """The answer `name` of one case's answers; a plate that is not perforated has a hole of 0."""
+    value = answers.get(name)
+    if name == "hole_diameter_mm" and value is None and answers.get("perforated") is False:
+        return 0.0
+    return value
+
+
 def resolution(folders: list, tolerance: float = 0.02,
                preset_dx_mm: float | None = 0.125) -> dict:
     """Per quantity, the verdict over the case folders (one case at several spacings)."""
@@ -151,14 +159,14 @@ def resolution(folders: list, tolerance: float = 0.02,
         raise AnalysisError("a resolution study needs at least two spacings")
     quantities = {}
     for name in QUANTITIES:
-        values = [a.get(name) for a in answers]
-        if name == "hole_diameter_mm":
-            # not perforated: no hole, a diameter of 0
-            values = [0.0 if v is None and a.get("perforated") is False else v
-                      for v, a in zip(values, answers)]
+        values = [answer_value(a, name) for a in answers]
         quantities[name] = asdict(estimate(name, dx, values, tolerance, preset_dx_mm))
+    preset = [a for a in answers if preset_dx_mm is not None
+              and math.isclose(a["dx_mm"], preset_dx_mm, rel_tol=1e-6)]
     return {"case": answers[0].get("case"), "dx_mm": sorted(dx, reverse=True),
-            "tolerance": tolerance, "preset_dx_mm": preset_dx_mm, "quantities": quantities}
+            "tolerance": tolerance, "preset_dx_mm": preset_dx_mm,
+            "preset_perforated": preset[0].get("perforated") if preset else None,
+            "quantities": quantities}
 
 
 def markdown(result: dict) -> str:

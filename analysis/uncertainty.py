@@ -44,7 +44,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from analysis.case import AnalysisError
-from analysis.resolution import QUANTITIES, resolution
+from analysis.resolution import QUANTITIES, answer_value, resolution
 
 PRESET_PLATE = "side8_held"            # the quick preset's plate
 STUDY_PLATE = "side20_held"            # the study's plate
@@ -94,33 +94,30 @@ def load_case_answers(path: str | Path) -> tuple[dict, dict | None]:
     return answers, readout
 
 
+def _study_folders(root: str | Path | None, what: str) -> list[Path]:
+    """The case folders of a study's root (none without a root; a missing root is an error)."""
+    if root is None:
+        return []
+    root = Path(root)
+    if not root.is_dir():
+        raise AnalysisError(f"{root}: no such {what} study folder")
+    return sorted(p for p in root.iterdir() if p.is_dir())
+
+
 def resolution_studies(root: str | Path | None, preset_dx_mm: float) -> dict:
     """case -> resolution() verdict, for every folder of root with two spacings or more."""
     studies = {}
-    if root is None:
-        return studies
-    root = Path(root)
-    if not root.is_dir():
-        raise AnalysisError(f"{root}: no such resolution study folder")
-    for folder in sorted(p for p in root.iterdir() if p.is_dir()):
+    for folder in _study_folders(root, "resolution"):
         files = sorted(folder.glob("dx*.json"))
         if len(files) >= 2:
             studies[folder.name] = resolution(files, preset_dx_mm=preset_dx_mm)
-            preset = [json.loads(f.read_text()) for f in files]
-            preset = [a for a in preset if math.isclose(a.get("dx_mm", 0.0), preset_dx_mm, rel_tol=1e-6)]
-            studies[folder.name]["perforated"] = preset[0].get("perforated") if preset else None
     return studies
 
 
 def edge_studies(root: str | Path | None) -> dict:
     """case -> {answer: relative edge bias of the preset plate against the study's}."""
     studies = {}
-    if root is None:
-        return studies
-    root = Path(root)
-    if not root.is_dir():
-        raise AnalysisError(f"{root}: no such plate-size study folder")
-    for folder in sorted(p for p in root.iterdir() if p.is_dir()):
+    for folder in _study_folders(root, "plate-size"):
         preset, study = folder / f"{PRESET_PLATE}.json", folder / f"{STUDY_PLATE}.json"
         if not (preset.is_file() and study.is_file()):
             continue
@@ -144,9 +141,7 @@ def roundoff_spreads(reference: str | Path | None) -> dict:
 
 
 def _value(answers: dict, name: str) -> float | None:
-    value = answers.get(name)
-    if name == "hole_diameter_mm" and value is None and answers.get("perforated") is False:
-        return 0.0          # not perforated: no hole
+    value = answer_value(answers, name)
     return None if value is None or (isinstance(value, float) and math.isnan(value)) else value
 
 
@@ -168,7 +163,8 @@ def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, rou
                   if c != case and s["quantities"].get(name, {}).get("preset_bias") is not None
                   and s["quantities"][name]["preset_bias"] > -0.99]   # -1: a limit at infinity
         # a perforated plate's biases for a perforated plate, a cratered one's for a cratered one
-        alike = [(c, b) for c, b in biases if studies[c].get("perforated") == answers.get("perforated")]
+        alike = [(c, b) for c, b in biases
+                 if studies[c]["preset_perforated"] == answers.get("perforated")]
         biases = alike or biases
         if not biases or q == 0.0:
             # a relative bias says nothing about an answer that is 0 (no hole, no rear ejecta)
