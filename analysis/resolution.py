@@ -92,24 +92,19 @@ def estimate(name: str, dx_mm: list, values: list, tolerance: float = 0.02,
     dx = tuple(d for d, _ in finest)
     f = tuple(v for _, v in finest)
     f_fine = f[-1]
-    if len(finest) == 3 and (f[1] - f[0]) * (f[2] - f[1]) > 0.0:
-        p = observed_order(dx, f)
-    else:
-        p = None
+    monotone = len(finest) == 3 and (f[1] - f[0]) * (f[2] - f[1]) > 0.0
+    p = observed_order(dx, f) if monotone else None
     if p is not None:
         p = min(max(p, ORDER_BOUNDS[0]), ORDER_BOUNDS[1])
         result.order = p
         result.value = f[2] + (f[2] - f[1]) * dx[2] ** p / (dx[1] ** p - dx[2] ** p)
         result.uncertainty = abs(result.value - f[2])
         result.method = "extrapolated"
-    elif len(finest) == 3 and (f[1] - f[0]) * (f[2] - f[1]) > 0.0:
-        result.value = f_fine
-        result.uncertainty = max(f) - min(f)
-        result.method = "diverging"
     else:
+        # not monotone, or monotone with changes that grow (no order fits): the spread
         result.value = f_fine
         result.uncertainty = max(f) - min(f)
-        result.method = "spread"
+        result.method = "diverging" if monotone else "spread"
     change = abs(f[-1] - f[-2])
     result.last_change = change / abs(f_fine) if f_fine != 0.0 else (0.0 if change == 0 else math.inf)
     result.converged = result.last_change <= tolerance
