@@ -56,6 +56,9 @@ def _common(parser: argparse.ArgumentParser, case: bool = True) -> None:
         parser.add_argument("--log", help="LAMMPS log file (default: log.lammps of the case)")
         parser.add_argument("--frame", type=int, default=-1,
                             help="frame to analyse: 0 first, -1 last (default), -2 ...")
+        parser.add_argument("--time", type=float, metavar="US",
+                            help="analyse the frame nearest this simulated time, us (instead of "
+                            "--frame; an error when no frame lies within 2 %% of it)")
         parser.add_argument("--out", default=".", help="folder for plots and tables (default .)")
         parser.add_argument("--json", action="store_true", help="print the results as JSON")
         parser.add_argument("--no-plot", action="store_true", help="do not write PNG plots")
@@ -190,6 +193,11 @@ def build_parser() -> argparse.ArgumentParser:
                    "(tests/regression/quick_reference.json)")
     p.add_argument("--preset-dx", type=float, default=0.125,
                    help="the preset's spacing (mm) in the resolution study (0.125, quick)")
+    p.add_argument("--time", default=None, metavar="DIR",
+                   help="read-out time study: <case>/<name>.json answers of one run at several "
+                   "times (`analysis all --time T --json`) and <case>/readout.json, its judgment "
+                   "at the last; carries each studied case's answers to that time (default: none, "
+                   "the answers at the preset's read-out time; doc/data/time20 holds the study)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("matrix", help="every case folder of a glob: table and trend plots",
                        description="Analyse every case folder matching the patterns (quote them: "
@@ -232,8 +240,21 @@ def _load_options(args) -> dict:
 _LOADED = []    # the cases of this command, for their warnings
 
 
+def _frame_index(args) -> int:
+    """--frame, or the frame nearest --time."""
+    if getattr(args, "time", None) is None:
+        return args.frame
+    if args.frame != -1:
+        raise ValueError(f"--frame {args.frame} and --time {args.time:g}: give one of them")
+    from analysis.case import find_case_files, parse_log
+    from analysis.readout import frame_at_time, frame_times
+    dump, log = find_case_files(args.case)
+    dump, log = Path(args.dump or dump), args.log or log
+    return frame_at_time(frame_times(dump, parse_log(log) if log else None), args.time)
+
+
 def _load(args):
-    case = load_case(args.case, dump=args.dump, log=args.log, index=args.frame,
+    case = load_case(args.case, dump=args.dump, log=args.log, index=_frame_index(args),
                      progress=args.progress, **_load_options(args))
     _LOADED.append(case)
     return case
@@ -376,7 +397,8 @@ def _resolution(args) -> int:
 
 def _uncertainty(args) -> int:
     from analysis.uncertainty import markdown, uncertainty
-    result = uncertainty(args.cases, args.resolution, args.plate, args.reference, args.preset_dx)
+    result = uncertainty(args.cases, args.resolution, args.plate, args.reference, args.preset_dx,
+                         args.time)
     print(to_json(result) if args.json else markdown(result), end="")
     return 0
 

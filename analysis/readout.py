@@ -96,6 +96,22 @@ def frame_times(dump: str | Path, log_info=None) -> list[tuple[int, float | None
     return times
 
 
+def frame_at_time(times: list[tuple[int, float | None]], time_us: float,
+                  tolerance: float = 0.02) -> int:
+    """Index of the frame nearest to time_us among frame_times()'s (step, time) list; an error
+    when even the nearest is more than `tolerance` (relative) away, naming the nearest."""
+    known = [(abs(t * 1e6 - time_us), k) for k, (_, t) in enumerate(times) if t is not None]
+    if not known:
+        raise ValueError("no frame of the dump has a time")
+    gap, index = min(known)
+    if gap > tolerance * abs(time_us):
+        nearest = times[index][1] * 1e6
+        raise ValueError(f"no frame at {time_us:g} us: the nearest is at {nearest:.4g} us "
+                         f"(frames from {times[0][1] * 1e6:.4g} to {times[-1][1] * 1e6:.4g} us); "
+                         f"expected a time within {tolerance:.0%} of a frame")
+    return index
+
+
 def frame_answers(case: Case, crater_options: dict | None = None) -> dict[str, float | None]:
     """The read-out quantities of one loaded frame."""
     crater = measure_crater(case, **(crater_options or {})).summary()

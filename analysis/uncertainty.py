@@ -27,11 +27,23 @@ converged answer and a combined uncertainty U from three measured sources:
   for the answers the regression covers.
 
 U = sqrt(u^2 + (e f)^2 + u_roundoff^2): the sources are independent. Lengths and masses are
-not negative, so the interval f +- U is cut at 0 (`low`). The read-out time is not folded in: the
-answers are those at the preset's read-out time; where the case has a read-out judgment
-(the --json output of analysis readout, readout.json beside answers.json, or <stem>.readout.json
-beside an answers file <stem>.json)
-its trend per us is reported beside each answer it covers. An answer the preset does not measure
+not negative, so the interval f +- U is cut at 0 (`low`).
+
+* **read-out time** (the time study, one folder per case under --time DIR with the answers of
+  one run of the case at several times, `analysis all --time T --json`, any <name>.json, and the
+  read-out rule's judgment at its last time, readout.json): with q_early the answer at the
+  preset's read-out time and q_late the one at the study's last time t_end, f and U are carried
+  to t_end by the factor r = q_late / q_early (f_t = r f, U_t = r U: the spacing, edge and
+  round-off parts are taken as relative); an answer that is 0 at the preset's time and not at
+  t_end (a hole that opens later, rear ejecta that come off later) takes f_t = q_late, with no
+  spacing estimate. The time study's own movement, its change over the read-out window (the
+  rule's largest |q(t) - q(t_end)| from readout.json for the quantities it judges, else over the
+  answers files inside the window), is added in quadrature as r-scaled relative part, and the
+  answer is marked converged in time when that change is within the rule's tolerance (or its
+  floor). Without a time study the answers are those at the preset's read-out time; where the
+  case has a read-out judgment (the --json output of analysis readout, readout.json beside
+  answers.json, or <stem>.readout.json beside an answers file <stem>.json) its trend per us is
+  reported beside each answer it covers. An answer the preset does not measure
 (no hole: not perforated) and an answer that is 0 (no rear ejecta) keep the estimate 0, unless the
 resolution study of that case found otherwise: a relative bias says nothing about them.
 """
@@ -44,6 +56,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from analysis.case import AnalysisError
+from analysis.readout import LENGTH_FLOOR_SPACINGS, MASS_FLOOR_PARTICLES, PLATE_DENSITY
 from analysis.resolution import QUANTITIES, answer_value, resolution
 
 PRESET_PLATE = "side8_held"            # the quick preset's plate
@@ -73,6 +86,13 @@ class AnswerUncertainty:
     roundoff: float | None = None
     trend_per_us: float | None = None    # read-out trend at the read-out time
     time_converged: bool | None = None
+    # the time study (None without one): f and U above are then carried to time_late_us
+    time_late_us: float | None = None    # the time study's last time t_end
+    time_factor: float | None = None     # r = q_late / q_early
+    time_early: float | None = None      # q_early: the time study's value at the preset's time
+    time_late: float | None = None       # q_late: its value at t_end
+    time_change: float | None = None     # its change over the read-out window at t_end
+    estimate_at_preset_time: float | None = None   # f before the time factor
 
 
 def load_case_answers(path: str | Path) -> tuple[dict, dict | None]:
@@ -131,6 +151,86 @@ def edge_studies(root: str | Path | None) -> dict:
     return studies
 
 
+def time_studies(root: str | Path | None) -> dict:
+    """case -> {"answers": [answers, ...] ordered by time, "readout": judgment at the last time}."""
+    studies = {}
+    for folder in _study_folders(root, "read-out time"):
+        files = [f for f in folder.glob("*.json") if not f.name.endswith("readout.json")]
+        series = sorted((json.loads(f.read_text()) for f in files),
+                        key=lambda a: a.get("time_us", math.nan))
+        if len(series) < 2:
+            continue
+        judged = folder / "readout.json"
+        studies[folder.name] = {
+            "answers": series,
+            "readout": json.loads(judged.read_text()) if judged.is_file() else None}
+    return studies
+
+
+# the read-out rule's floors (analysis.readout): a quarter spacing for lengths, 4 plate particles
+# for masses; none for speeds
+def _time_floor(name: str, answers: dict) -> float:
+    dx_mm = answers.get("dx_mm") or 0.0
+    if name.endswith("_mm"):
+        return LENGTH_FLOOR_SPACINGS * dx_mm
+    if name.endswith("_mg"):
+        return MASS_FLOOR_PARTICLES * PLATE_DENSITY * (dx_mm * 1e-3) ** 3 * 1e6
+    return 0.0
+
+
+def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | None,
+               study: dict) -> None:
+    """Carry f and U from the preset's read-out time to the time study's last time."""
+    series = study["answers"]
+    late = series[-1]
+    t_end = late.get("time_us")
+    if preset_time_us is None or t_end is None:
+        return
+    early = min(series, key=lambda a: abs(a.get("time_us", math.inf) - preset_time_us))
+    if abs(early["time_us"] - preset_time_us) > 0.02 * preset_time_us or early is late:
+        raise AnalysisError(f"time study of {late.get('case')}: no answers at the preset's "
+                            f"read-out time {preset_time_us:g} us (nearest "
+                            f"{early.get('time_us'):.4g} us)")
+    q_early, q_late = _value(early, name), _value(late, name)
+    if q_late is None:
+        return
+    judged = (study["readout"] or {}).get("quantities", {}).get(name)
+    window = (study["readout"] or {}).get("window", 0.25)
+    relative = (study["readout"] or {}).get("relative_tolerance", 0.02)
+    if judged is not None and judged.get("change") is not None:
+        change = judged["change"]
+        trend = judged.get("trend_per_us")
+    else:
+        inside = [a for a in series if a.get("time_us", -1) >= (1 - window) * t_end * (1 - 1e-9)]
+        values = [_value(a, name) for a in inside]
+        change = (max(abs(v - q_late) for v in values)
+                  if len(inside) >= 2 and None not in values else None)
+        span = inside[-1]["time_us"] - inside[0]["time_us"] if len(inside) >= 2 else 0.0
+        trend = (q_late - values[0]) / span if change is not None and span > 0 else None
+    result.time_late_us, result.time_early, result.time_late = t_end, q_early, q_late
+    result.time_change = change
+    result.trend_per_us = trend
+    result.time_converged = (change is not None
+                             and change <= max(relative * abs(q_late), _time_floor(name, late)))
+    result.estimate_at_preset_time = result.estimate
+    f, big_u = result.estimate, result.uncertainty or 0.0
+    if q_early and f is not None:
+        r = q_late / q_early
+        f_t, parts = r * f, [r * big_u]
+    else:
+        # nothing at the preset's time to scale: the study's value, without a spacing estimate
+        r, f_t, parts = None, q_late, []
+        result.spacing_method = "none"
+    result.time_factor = r
+    if change is not None:
+        parts.append(change * (f_t / q_late) if q_late else change)
+    result.estimate = f_t
+    result.uncertainty = math.sqrt(sum(p * p for p in parts)) if parts else None
+    if result.uncertainty is not None:
+        result.low = max(f_t - result.uncertainty, 0.0)
+        result.high = f_t + result.uncertainty
+
+
 def roundoff_spreads(reference: str | Path | None) -> dict:
     """answer -> (relative, absolute) measured round-off spread of the regression."""
     if reference is None:
@@ -146,12 +246,14 @@ def _value(answers: dict, name: str) -> float | None:
 
 
 def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, roundoff: dict,
-                       readout: dict | None) -> AnswerUncertainty:
+                       readout: dict | None, times: dict | None = None) -> AnswerUncertainty:
     case = answers["case"]
     q = _value(answers, name)
     result = AnswerUncertainty(name, q)
     if q is None:
         result.spacing_method = "none"
+        if times and case in times:
+            apply_time(result, name, answers.get("time_us"), times[case])
         return result
     # spacing
     own = studies.get(case, {}).get("quantities", {}).get(name)
@@ -200,7 +302,9 @@ def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, rou
         result.uncertainty = math.sqrt(sum(p * p for p in parts))
         result.low = max(f - result.uncertainty, 0.0)
         result.high = f + result.uncertainty
-    if readout is not None and name in READOUT:
+    if times and case in times:
+        apply_time(result, name, answers.get("time_us"), times[case])
+    elif readout is not None and name in READOUT:
         judged = readout.get("quantities", {}).get(name)
         if judged is not None:
             result.trend_per_us = judged.get("trend_per_us")
@@ -209,23 +313,27 @@ def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, rou
 
 
 def uncertainty(cases: list, resolution_root=None, plate_root=None, reference=None,
-                preset_dx_mm: float = 0.125) -> dict:
+                preset_dx_mm: float = 0.125, time_root=None) -> dict:
     studies = resolution_studies(resolution_root, preset_dx_mm)
     edges = edge_studies(plate_root)
     roundoff = roundoff_spreads(reference)
+    times = time_studies(time_root)
     rows = {}
     for path in cases:
         answers, readout = load_case_answers(path)
         if answers["case"] in rows:
             raise AnalysisError(f"case {answers['case']} given twice ({path})")
+        late = times[answers["case"]]["answers"][-1] if answers["case"] in times else None
         rows[answers["case"]] = {
             "perforated": answers.get("perforated"),
             "time_us": answers.get("time_us"),
+            "perforated_late": late.get("perforated") if late else None,
+            "time_late_us": late.get("time_us") if late else None,
             "answers": {name: asdict(answer_uncertainty(name, answers, studies, edges, roundoff,
-                                                        readout)) for name in QUANTITIES}}
+                                                        readout, times)) for name in QUANTITIES}}
     ordered = dict(sorted(rows.items(), key=lambda item: _case_key(item[0])))
     return {"preset_dx_mm": preset_dx_mm, "studied_spacing": sorted(studies),
-            "studied_edges": sorted(edges), "cases": ordered}
+            "studied_edges": sorted(edges), "studied_time": sorted(times), "cases": ordered}
 
 
 def _case_key(case: str):
@@ -240,18 +348,21 @@ SHORT = {"crater_diameter_mm": "crater (mm)", "hole_diameter_mm": "hole (mm)",
 
 
 def _cell(a: dict) -> str:
-    if a["preset"] is None:
-        return "-"
-    if a["preset"] == 0.0 and not a["estimate"]:
+    preset = "-" if a["preset"] is None else f"{a['preset']:.3g}"
+    if a["estimate"] is None:
+        return preset
+    if not a["preset"] and not a["estimate"]:
         return "0"
     if a["uncertainty"] is None:
-        return f"{a['preset']:.3g} (no estimate)"
+        return f"{preset} (no estimate)"
     mark = {"studied": "", "transferred": "t", "none": "q"}[a["spacing_method"]]
+    if a["time_late_us"] is not None:
+        mark += f" @{a['time_late_us']:.3g}"
     moving = ""
     if a["time_converged"] is False:
         trend = a["trend_per_us"]
         moving = f"* ({trend:+.2g}/us)" if trend is not None else "*"
-    return f"{a['preset']:.3g} -> {a['estimate']:.3g} +- {a['uncertainty']:.2g}{mark}{moving}"
+    return f"{preset} -> {a['estimate']:.3g} +- {a['uncertainty']:.2g}{mark}{moving}"
 
 
 def markdown(result: dict) -> str:
@@ -259,7 +370,11 @@ def markdown(result: dict) -> str:
     head = ["case", "perforated"] + [SHORT[name] for name in QUANTITIES]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for case, row in result["cases"].items():
-        cells = [case, {True: "yes", False: "no"}.get(row["perforated"], "-")]
+        perforated = {True: "yes", False: "no"}.get(row["perforated"], "-")
+        if row.get("time_late_us") is not None and row["perforated_late"] != row["perforated"]:
+            late = {True: "yes", False: "no"}.get(row["perforated_late"], "-")
+            perforated += f" ({late} @{row['time_late_us']:.3g})"
+        cells = [case, perforated]
         cells += [_cell(row["answers"][name]) for name in QUANTITIES]
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
@@ -268,4 +383,10 @@ def markdown(result: dict) -> str:
                  f"transferred from the studied cases ({', '.join(result['studied_spacing'])}); "
                  "q: no spacing estimate; *: still moving at the read-out time (analysis readout), "
                  "with its trend over the read-out window where the window has two frames.")
+    if result.get("studied_time"):
+        lines.append("")
+        lines.append("@T: carried to T us by the case's own time study on the study's plate "
+                     f"({', '.join(result['studied_time'])}): f and U scaled by q(T) / q(preset "
+                     "time) of that run, its change over the read-out window added to U; * then "
+                     "means still moving at T (not converged by the read-out rule).")
     return "\n".join(lines) + "\n"

@@ -168,3 +168,90 @@ def test_bad_input_is_refused_with_the_file(studies, capsys):
     assert "missing.json: no answers" in capsys.readouterr().err
     with pytest.raises(AnalysisError, match="no such resolution"):
         uncertainty([case], studies / "nowhere")
+
+
+def time_study(root, case, thickness, series, readout=None):
+    """A machined read-out time study: {time_us: {answer: value}} of one run of the case."""
+    folder = root / "time" / case
+    folder.mkdir(parents=True)
+    for t, values in series.items():
+        a = answers(case, thickness, 0.125, values, perforated=values.get("hole_diameter_mm", 0) > 0)
+        a["time_us"] = t
+        (folder / f"t{t:g}us.json").write_text(json.dumps(a))
+    if readout is not None:
+        (folder / "readout.json").write_text(json.dumps(readout))
+    return root / "time"
+
+
+def test_time_study_carries_the_estimate_to_its_last_time(studies):
+    case = preset_file(studies, "v3_t1", 1.0, {"crater_diameter_mm": 3.5,
+                                               "front_wp_largest_scar_mm": 0.8})
+    json_case = json.loads(case.read_text())
+    json_case["time_us"] = 4.001
+    case.write_text(json.dumps(json_case))
+    at_preset = run(studies, [case])["cases"]["v3_t1"]["answers"]["crater_diameter_mm"]
+    # the crater grows 3.4 -> 4.0 mm from 4 to 12 us; the rule saw it move by 0.15 mm over
+    # 9-12 us (its frames), more than the answers files at 9 and 12 us show (0.1 mm)
+    root = time_study(studies, "v3_t1", 1.0, {
+        4.0: {"crater_diameter_mm": 3.4, "front_wp_largest_scar_mm": 1.0},
+        9.0: {"crater_diameter_mm": 3.9, "front_wp_largest_scar_mm": 1.2},
+        12.0: {"crater_diameter_mm": 4.0, "front_wp_largest_scar_mm": 1.21}},
+        readout={"window": 0.25, "relative_tolerance": 0.02, "quantities": {
+            "crater_diameter_mm": {"converged": False, "change": 0.15, "trend_per_us": 0.05}}})
+    got = uncertainty([case], studies / "resolution", studies / "plate",
+                      studies / "reference.json", time_root=root)
+    row = got["cases"]["v3_t1"]
+    assert got["studied_time"] == ["v3_t1"] and row["time_late_us"] == 12.0
+    a = row["answers"]["crater_diameter_mm"]
+    r = 4.0 / 3.4
+    assert a["time_factor"] == pytest.approx(r)
+    assert a["estimate_at_preset_time"] == pytest.approx(at_preset["estimate"])
+    assert a["estimate"] == pytest.approx(r * at_preset["estimate"])
+    expected = math.sqrt((r * at_preset["uncertainty"]) ** 2
+                         + (0.15 * a["estimate"] / 4.0) ** 2)
+    assert a["uncertainty"] == pytest.approx(expected)
+    assert a["time_change"] == 0.15 and a["trend_per_us"] == 0.05
+    assert a["time_converged"] is False          # 0.15 > 2 % of 4.0
+    # an answer the rule does not judge: its change over the window from the answers files
+    scar = row["answers"]["front_wp_largest_scar_mm"]
+    assert scar["time_change"] == pytest.approx(0.01)
+    assert scar["time_converged"] is True        # 0.01 <= 2 % of 1.21
+    assert scar["trend_per_us"] == pytest.approx(0.01 / 3.0)
+    assert scar["estimate"] == pytest.approx(scar["estimate_at_preset_time"] * 1.21 / 1.0)
+
+
+def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
+    case = preset_file(studies, "v3_t2", 2.0, {"crater_diameter_mm": 3.0,
+                                               "hole_diameter_mm": None}, perforated=False)
+    a = json.loads(case.read_text())
+    a["time_us"] = 4.0
+    case.write_text(json.dumps(a))
+    root = time_study(studies, "v3_t2", 2.0, {
+        4.0: {"crater_diameter_mm": 3.0, "hole_diameter_mm": 0.0},
+        9.0: {"crater_diameter_mm": 3.0, "hole_diameter_mm": 1.0},
+        12.0: {"crater_diameter_mm": 3.0, "hole_diameter_mm": 1.02}})
+    got = uncertainty([case], studies / "resolution", studies / "plate",
+                      studies / "reference.json", time_root=root)
+    hole = got["cases"]["v3_t2"]["answers"]["hole_diameter_mm"]
+    assert hole["estimate"] == 1.02 and hole["spacing_method"] == "none"
+    assert hole["time_factor"] is None and hole["uncertainty"] == pytest.approx(0.02)
+    assert got["cases"]["v3_t2"]["perforated_late"] is True
+    assert main(["uncertainty", str(case), "--resolution", str(studies / "resolution"),
+                 "--plate", str(studies / "plate"), "--reference",
+                 str(studies / "reference.json"), "--time", str(root)]) == 0
+    row = next(line for line in capsys.readouterr().out.splitlines()
+               if line.startswith("| v3_t2"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[1] == "no (yes @12)"
+    assert cells[3] == "0 -> 1.02 +- 0.02q @12"        # no hole at the preset's 4 us
+
+
+def test_time_study_without_the_preset_time_is_refused(studies):
+    case = preset_file(studies, "v3_t1", 1.0, {"crater_diameter_mm": 3.5})
+    a = json.loads(case.read_text())
+    a["time_us"] = 4.0
+    case.write_text(json.dumps(a))
+    root = time_study(studies, "v3_t1", 1.0, {6.0: {"crater_diameter_mm": 3.4},
+                                              12.0: {"crater_diameter_mm": 4.0}})
+    with pytest.raises(AnalysisError, match="no answers at the preset's read-out time 4 us"):
+        uncertainty([case], studies / "resolution", studies / "plate", time_root=root)
