@@ -7,7 +7,11 @@ ejecta; see doc/compute_sph_ejecta.md) and the particle mass m_i of each atom's 
     M_front = sum of m_i over class 1,  M_rear = sum over class 2,  M_target = sum over class 0.
 
 This is the study's "number of scattered particles x mass per particle", projectile material
-included (as in the compute). Fragments: the number of distinct fragment IDs (c_ej[1]) of the
+included (as in the compute). The fast part, M_front_fast and M_rear_fast, counts only the
+particles faster than FAST_SPEED (0.1 km/s) in the lab frame: pieces that come off the crater lip
+or the petals at tens of m/s unlink from the plate late (the quick v3_t1 case gains 2.8 mg of
+projectile residue at 37 m/s between 11.7 and 12 us) and keep the total moving, while the fast
+part stops changing early (doc/impact_decks.md, section Read-out time). Fragments: the number of distinct fragment IDs (c_ej[1]) of the
 class. `cross_check` compares these with the compute's thermo output at the frame's timestep:
 c_ej[2] (front mass), c_ej[4] (rear mass), c_ej[11] (target mass), c_ej[1] / c_ej[3] / c_ej[5]
 (front / rear / all fragments), and M_target + M_front + M_rear + lost mass c_ej[10] against
@@ -22,6 +26,8 @@ import numpy as np
 
 from analysis.case import AnalysisError, Case
 
+FAST_SPEED = 100.0    # m/s: ejecta faster than this are the fast part
+
 
 @dataclass
 class EjectaMasses:
@@ -34,6 +40,8 @@ class EjectaMasses:
     fragments_front: int | None   # distinct fragment IDs (None without the fragment column)
     fragments_rear: int | None
     fragments_all: int | None
+    front_fast: float = math.nan  # kg, particles faster than FAST_SPEED
+    rear_fast: float = math.nan
 
     @property
     def total(self) -> float:
@@ -44,7 +52,10 @@ class EjectaMasses:
         return {"front_ejecta_mass_mg": self.front * mg, "rear_ejecta_mass_mg": self.rear * mg,
                 "target_mass_mg": self.target * mg, "front_ejecta_particles": self.n_front,
                 "rear_ejecta_particles": self.n_rear, "front_fragments": self.fragments_front,
-                "rear_fragments": self.fragments_rear}
+                "rear_fragments": self.fragments_rear,
+                "front_fast_ejecta_mass_mg": self.front_fast * mg,
+                "rear_fast_ejecta_mass_mg": self.rear_fast * mg,
+                "fast_ejecta_speed_km_s": FAST_SPEED * 1e-3}
 
 
 def ejecta_masses(case: Case) -> EjectaMasses:
@@ -57,7 +68,11 @@ def ejecta_masses(case: Case) -> EjectaMasses:
         ids = np.rint(case.frame[case.fragment_column]).astype(np.int64)
         fragments = [len(np.unique(ids[classes == 1])), len(np.unique(ids[classes == 2])),
                      len(np.unique(ids[classes >= 0]))]
-    return EjectaMasses(sums[1], sums[2], sums[0], counts[1], counts[2], counts[0], *fragments)
+    frame = case.frame
+    fast = np.sqrt(frame["vx"] ** 2 + frame["vy"] ** 2 + frame["vz"] ** 2) > FAST_SPEED
+    fast_sums = [float(masses[(classes == k) & fast].sum()) for k in (1, 2)]
+    return EjectaMasses(sums[1], sums[2], sums[0], counts[1], counts[2], counts[0], *fragments,
+                        *fast_sums)
 
 
 @dataclass

@@ -1,7 +1,7 @@
 """Read-out time: are a case's answers converged in simulated time?
 
-The answers of an impact (front crater diameter, hole diameter, front and rear ejecta mass,
-largest fragment) keep changing while the crater grows, the plate rings and fragments separate.
+The answers of an impact (front crater diameter, hole diameter, front and rear ejecta mass and
+their parts faster than 0.1 km/s, largest fragment) keep changing while the crater grows, the plate rings and fragments separate.
 A case is read out at its last dump frame t_end. The rule (doc/analysis.md, section "Read-out
 time"):
 
@@ -38,6 +38,7 @@ MG = 1.0e6                           # kg -> mg
 # quantity -> kind (the kind sets the floor)
 QUANTITIES = {"crater_diameter_mm": "length", "hole_diameter_mm": "length",
               "front_ejecta_mass_mg": "mass", "rear_ejecta_mass_mg": "mass",
+              "front_fast_ejecta_mass_mg": "mass", "rear_fast_ejecta_mass_mg": "mass",
               "largest_fragment_mass_mg": "mass"}
 LENGTH_FLOOR_SPACINGS = 0.25         # floor of lengths, in particle spacings
 MASS_FLOOR_PARTICLES = 4             # floor of masses, in plate particles
@@ -122,6 +123,8 @@ def frame_answers(case: Case, crater_options: dict | None = None) -> dict[str, f
             "hole_diameter_mm": crater.get("hole_diameter_mm"),
             "front_ejecta_mass_mg": masses["front_ejecta_mass_mg"],
             "rear_ejecta_mass_mg": masses["rear_ejecta_mass_mg"],
+            "front_fast_ejecta_mass_mg": masses["front_fast_ejecta_mass_mg"],
+            "rear_fast_ejecta_mass_mg": masses["rear_fast_ejecta_mass_mg"],
             "largest_fragment_mass_mg": fragment * MG if fragment is not None else None}
 
 

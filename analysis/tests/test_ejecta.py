@@ -84,3 +84,27 @@ def test_cross_check_needs_the_frame_step_in_the_log(tmp_path):
     _write(tmp_path, step=STEP + 1)
     with pytest.raises(AnalysisError, match=r"log.lammps: no thermo row at timestep 800"):
         cross_check(load_case(tmp_path))
+
+
+def test_fast_part_counts_only_ejecta_faster_than_a_tenth_of_a_km_per_s(tmp_path):
+    x, y, z = lattice_plate(10, 4)
+    target = particles(x, y, z - 6 * DX, v=(0.0, 0.0, 150.0))       # a fast plate is not ejecta
+    # front: 3 plate particles at 0.3 km/s, 4 at 0.06 km/s (|v| of (0.05, 0, 0.0332) km/s)
+    front = join(particles(np.arange(3) * DX, np.zeros(3), np.full(3, 1e-3), cls=1,
+                           v=(0.0, 0.0, 300.0)),
+                 particles(np.arange(4) * DX, np.ones(4) * DX, np.full(4, 1e-3), cls=1,
+                           v=(50.0, 0.0, 33.2)))
+    # rear: 2 projectile particles at 0.101 km/s (just above), 5 plate particles at rest
+    rear = join(particles(np.zeros(2), np.zeros(2), np.full(2, -3e-3), type_=2, cls=2,
+                          v=(0.0, 0.0, -101.0)),
+                particles(np.arange(5) * DX, np.zeros(5), np.full(5, -3e-3), cls=2))
+    write_dump(tmp_path / "dump.sphere_plate",
+               [(0, 0.0, first_frame(10, 4)), (STEP, 1e-6, join(target, front, rear))])
+    result = ejecta_masses(load_case(tmp_path, densities={1: 2703.0, 2: 2785.0}))
+    m1, m2 = 2703.0 * DX ** 3, 2785.0 * DX ** 3
+    assert result.front == pytest.approx(7 * m1, rel=1e-9)
+    assert result.front_fast == pytest.approx(3 * m1, rel=1e-9)
+    assert result.rear_fast == pytest.approx(2 * m2, rel=1e-9)
+    summary = result.summary()
+    assert summary["front_fast_ejecta_mass_mg"] == pytest.approx(3 * m1 * 1e6, rel=1e-9)
+    assert summary["fast_ejecta_speed_km_s"] == 0.1
