@@ -193,11 +193,12 @@ def build_parser() -> argparse.ArgumentParser:
                    "(tests/regression/quick_reference.json)")
     p.add_argument("--preset-dx", type=float, default=0.125,
                    help="the preset's spacing (mm) in the resolution study (0.125, quick)")
-    p.add_argument("--time", default=None, metavar="DIR",
+    p.add_argument("--time", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
                    help="read-out time study: <case>/<name>.json answers of one run at several "
                    "times (`analysis all --time T --json`) and <case>/readout.json, its judgment "
-                   "at the last; carries each studied case's answers to that time (default: none, "
-                   "the answers at the preset's read-out time; doc/data/time20 holds the study)")
+                   "at the last; carries each studied case's answers to that time (the "
+                   "repository's doc/data/time20; 'none': the answers at the preset's read-out "
+                   "time)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("matrix", help="every case folder of a glob: table and trend plots",
                        description="Analyse every case folder matching the patterns (quote them: "
@@ -398,7 +399,7 @@ def _resolution(args) -> int:
 def _uncertainty(args) -> int:
     from analysis.uncertainty import markdown, uncertainty
     result = uncertainty(args.cases, args.resolution, args.plate, args.reference, args.preset_dx,
-                         args.time)
+                         None if args.time == "none" else args.time)
     print(to_json(result) if args.json else markdown(result), end="")
     return 0
 
