@@ -201,7 +201,8 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
         change = judged["change"]
         trend = judged.get("trend_per_us")
     else:
-        inside = [a for a in series if a.get("time_us", -1) >= (1 - window) * t_end * (1 - 1e-9)]
+        # a file counts from the window's start, less the 2 % that `analysis all --time` allows
+        inside = [a for a in series if a.get("time_us", -1) >= (1 - window) * t_end * 0.98]
         values = [_value(a, name) for a in inside]
         change = (max(abs(v - q_late) for v in values)
                   if len(inside) >= 2 and None not in values else None)

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""The read-out time study as a Markdown table (doc/impact_decks.md, section Read-out time).
+
+    /usr/bin/python3 scripts/time_study_table.py [doc/data/time20]
+
+Reads, per case folder, the answers at several times (`<name>.json` from `python3 -m analysis all
+<case> --time T --json`) and the read-out rule's judgment at the last time (`readout.json`, from
+`python3 -m analysis readout <case> --json`). Each cell is `value at the first time -> value at
+the last`, with `*` where the rule finds the quantity still moving over its window at the last
+time (its trend per us in brackets); for the answers the rule does not judge (the scars), the
+same test on the answers files inside the window (2 %, floor a quarter spacing).
+"""
+import json
+import sys
+from pathlib import Path
+
+COLUMNS = [("crater_diameter_mm", "crater (mm)"), ("hole_diameter_mm", "hole (mm)"),
+           ("front_ejecta_mass_mg", "front ejecta (mg)"),
+           ("front_fast_ejecta_mass_mg", "front, > 0.1 km/s (mg)"),
+           ("rear_ejecta_mass_mg", "rear ejecta (mg)"),
+           ("rear_fast_ejecta_mass_mg", "rear, > 0.1 km/s (mg)"),
+           ("front_wp_largest_scar_mm", "front scar (mm)"),
+           ("rear_wp_largest_scar_mm", "rear scar (mm)")]
+
+
+def number(value) -> str:
+    return "-" if value is None or value != value else f"{value:.3g}"
+
+
+def window_judgment(series, name, window=0.25, relative=0.02):
+    """The read-out rule on the answers files inside the last window (None: fewer than two)."""
+    last = series[-1]
+    # a file counts from the window's start, less the 2 % of `analysis all --time`
+    inside = [a for a in series if a["time_us"] >= (1 - window) * last["time_us"] * 0.98]
+    values = [a.get(name) for a in inside]
+    if len(inside) < 2 or any(v is None for v in values):
+        return None
+    change = max(abs(v - values[-1]) for v in values)
+    allowed = max(relative * abs(values[-1]), 0.25 * last["dx_mm"])
+    span = inside[-1]["time_us"] - inside[0]["time_us"]
+    return {"converged": change <= allowed,
+            "trend_per_us": (values[-1] - values[0]) / span if span > 0 else None}
+
+
+def row(folder: Path) -> str:
+    series = sorted((json.loads(p.read_text()) for p in folder.glob("*.json")
+                     if p.name != "readout.json"), key=lambda a: a["time_us"])
+    judged = json.loads((folder / "readout.json").read_text())["quantities"]
+    first, last = series[0], series[-1]
+    perforated = "/".join("yes" if a.get("perforated") else "no" for a in (first, last))
+    cells = [folder.name, f"{first['time_us']:.3g} -> {last['time_us']:.3g}", perforated]
+    for name, _ in COLUMNS:
+        cell = f"{number(first.get(name))} -> {number(last.get(name))}"
+        q = judged.get(name)
+        if q is None:
+            q = window_judgment(series, name)
+        if q is not None and not q["converged"]:
+            trend = q.get("trend_per_us")
+            cell += f"* ({trend:+.2g}/us)" if trend is not None else "*"
+        cells.append(cell)
+    return "| " + " | ".join(cells) + " |"
+
+
+def main(root: str) -> None:
+    head = ["case", "t (us)", "perforated"] + [title for _, title in COLUMNS]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    folders = sorted((p for p in Path(root).iterdir() if (p / "readout.json").is_file()),
+                     key=lambda p: (float(p.name.split("_t")[1]), float(p.name[1:].split("_")[0])))
+    for folder in folders:
+        print(row(folder))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else str(Path(__file__).resolve().parents[1]
+                                                     / "doc" / "data" / "time20"))
