@@ -32,15 +32,17 @@ not negative, so the interval f +- U is cut at 0 (`low`).
 * **read-out time** (the time study, one folder per case under --time DIR with the answers of
   one run of the case at several times, `analysis all --time T --json`, any <name>.json, and the
   read-out rule's judgment at its last time, readout.json): with q_early the answer at the
-  preset's read-out time and q_late the one at the study's last time t_end, f and U are carried
-  to t_end by the factor r = q_late / q_early (f_t = r f, U_t = r U: the spacing, edge and
-  round-off parts are taken as relative); an answer that is 0 at the preset's time and not at
-  t_end (a hole that opens later, rear ejecta that come off later) takes f_t = q_late, with no
-  spacing estimate. The time study's own movement, its change over the read-out window (the
-  rule's largest |q(t) - q(t_end)| from readout.json for the quantities it judges, else over the
-  answers files inside the window), is added in quadrature as r-scaled relative part, and the
-  answer is marked converged in time when that change is within the rule's tolerance (or its
-  floor). Without a time study the answers are those at the preset's read-out time; where the
+  preset's read-out time and q_late the one at the study's last time t_end, f is carried to
+  t_end. How the spacing and edge corrections carry is not measured (the spacing study ran to
+  the preset's time): the run's growth may scale them, f r with r = q_late / q_early, or add to
+  them, f + q_late - q_early. f_t is the middle of the two and half their difference is a part of
+  U_t; the relative U / f of the preset's time is another (scaled to f_t). An answer that is 0
+  at the preset's time and not at t_end (a hole that opens later, rear ejecta that come off
+  later) takes f_t = f + q_late - q_early, with no spacing estimate. The time study's own
+  movement, its change over the read-out window (the rule's largest |q(t) - q(t_end)| from
+  readout.json for the quantities it judges, else over the answers files inside the window), is
+  the third part, relative to q_late, and the answer is marked converged in time when that
+  change is within the rule's tolerance (or its floor). Without a time study the answers are those at the preset's read-out time; where the
   case has a read-out judgment (the --json output of analysis readout, readout.json beside
   answers.json, or <stem>.readout.json beside an answers file <stem>.json) its trend per us is
   reported beside each answer it covers. An answer the preset does not measure
@@ -88,7 +90,7 @@ class AnswerUncertainty:
     time_converged: bool | None = None
     # the time study (None without one): f and U above are then carried to time_late_us
     time_late_us: float | None = None    # the time study's last time t_end
-    time_factor: float | None = None     # r = q_late / q_early
+    time_factor: float | None = None     # r = q_late / q_early (None: q_early or f is 0)
     time_early: float | None = None      # q_early: the time study's value at the preset's time
     time_late: float | None = None       # q_late: its value at t_end
     time_change: float | None = None     # its change over the read-out window at t_end
@@ -215,12 +217,17 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
                              and change <= max(relative * abs(q_late), _time_floor(name, late)))
     result.estimate_at_preset_time = result.estimate
     f, big_u = result.estimate, result.uncertainty or 0.0
-    if q_early and f is not None:
+    parts = []
+    if q_early and f:
+        # how the spacing and edge corrections carry to t_end is not measured: the run's growth
+        # scales them (f r) or adds to them (f + q_late - q_early); the answer lies between
         r = q_late / q_early
-        f_t, parts = r * f, [r * big_u]
+        scaled, shifted = r * f, f + (q_late - q_early)
+        f_t = 0.5 * (scaled + shifted)
+        parts = [big_u / f * f_t, 0.5 * abs(scaled - shifted)]
     else:
-        # nothing at the preset's time to scale: the study's value, without a spacing estimate
-        r, f_t, parts = None, q_late, []
+        # nothing at the preset's time to carry: the study's value, without a spacing estimate
+        r, f_t = None, q_late + (f or 0.0) - (q_early or 0.0)
         result.spacing_method = "none"
     result.time_factor = r
     if change is not None:
@@ -387,7 +394,8 @@ def markdown(result: dict) -> str:
     if result.get("studied_time"):
         lines.append("")
         lines.append("@T: carried to T us by the case's own time study on the study's plate "
-                     f"({', '.join(result['studied_time'])}): f and U scaled by q(T) / q(preset "
-                     "time) of that run, its change over the read-out window added to U; * then "
-                     "means still moving at T (not converged by the read-out rule).")
+                     f"({', '.join(result['studied_time'])}): f between f q(T) / q(preset time) "
+                     "and f + q(T) - q(preset time) of that run, U with half their difference "
+                     "and the run's change over the read-out window; * then means still moving "
+                     "at T (not converged by the read-out rule).")
     return "\n".join(lines) + "\n"

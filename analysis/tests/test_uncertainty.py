@@ -204,12 +204,14 @@ def test_time_study_carries_the_estimate_to_its_last_time(studies):
     row = got["cases"]["v3_t1"]
     assert got["studied_time"] == ["v3_t1"] and row["time_late_us"] == 12.0
     a = row["answers"]["crater_diameter_mm"]
-    r = 4.0 / 3.4
+    r, f = 4.0 / 3.4, at_preset["estimate"]
     assert a["time_factor"] == pytest.approx(r)
-    assert a["estimate_at_preset_time"] == pytest.approx(at_preset["estimate"])
-    assert a["estimate"] == pytest.approx(r * at_preset["estimate"])
-    expected = math.sqrt((r * at_preset["uncertainty"]) ** 2
-                         + (0.15 * a["estimate"] / 4.0) ** 2)
+    assert a["estimate_at_preset_time"] == pytest.approx(f)
+    # between the scaled (r f) and the shifted (f + 0.6 mm) carry
+    f_t = 0.5 * (r * f + f + 0.6)
+    assert a["estimate"] == pytest.approx(f_t)
+    expected = math.sqrt((at_preset["uncertainty"] / f * f_t) ** 2
+                         + (0.5 * abs(r * f - f - 0.6)) ** 2 + (0.15 * f_t / 4.0) ** 2)
     assert a["uncertainty"] == pytest.approx(expected)
     assert a["time_change"] == 0.15 and a["trend_per_us"] == 0.05
     assert a["time_converged"] is False          # 0.15 > 2 % of 4.0
@@ -218,7 +220,8 @@ def test_time_study_carries_the_estimate_to_its_last_time(studies):
     assert scar["time_change"] == pytest.approx(0.01)
     assert scar["time_converged"] is True        # 0.01 <= 2 % of 1.21
     assert scar["trend_per_us"] == pytest.approx(0.01 / 3.0)
-    assert scar["estimate"] == pytest.approx(scar["estimate_at_preset_time"] * 1.21 / 1.0)
+    f = scar["estimate_at_preset_time"]
+    assert scar["estimate"] == pytest.approx(0.5 * (f * 1.21 + f + 0.21))
 
 
 def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
