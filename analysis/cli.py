@@ -97,6 +97,18 @@ def _crater_options(parser):
                    "(0.25)")
 
 
+def _speed(text: str) -> float:
+    value = float(text)
+    if not value >= 0.0:
+        raise argparse.ArgumentTypeError(f"{text}: expected a speed >= 0 (km/s)")
+    return value
+
+
+def _ejecta_options(parser):
+    parser.add_argument("--fast-speed", type=_speed, default=0.1, metavar="KM_S",
+                        help="the ejecta's fast part: particles faster than this, km/s (0.1)")
+
+
 def _witness_options(parser):
     g = parser.add_argument_group("witness plates")
     g.add_argument("--distance", type=float, default=0.05,
@@ -136,6 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Ejecta mass from the dump's class column and the particle "
                        "masses, compared with compute sph/ejecta's thermo output.")
     _common(p)
+    _ejecta_options(p)
     p.add_argument("--no-check", action="store_true", help="skip the cross-check with the log")
     p = sub.add_parser("witness", help="witness plates: fragments and scars",
                        description="Ejecta extrapolated to witness plates, aggregated into "
@@ -152,6 +165,7 @@ def build_parser() -> argparse.ArgumentParser:
                        "fragment tables, <name>_summary.md.")
     _common(p)
     _crater_options(p)
+    _ejecta_options(p)
     _witness_options(p)
     _cloud_options(p)
     p = sub.add_parser("readout", help="are the answers converged in simulated time?",
@@ -279,6 +293,7 @@ def _pipeline_options(args):
                             "method": a("clustering", "disk"), "plate_size": a("plate_size")},
                    cloud={"percentile": a("percentile", 99.0)},
                    cloud_plot={"slab": a("cloud_slab"), "max_points": a("max_points", 300000)},
+                   fast_speed=a("fast_speed", 0.1) * 1e3,
                    plots=not a("no_plot", False))
 
 
@@ -301,7 +316,7 @@ def _crater(args) -> dict:
 def _ejecta(args) -> dict:
     from analysis.ejecta import cross_check, ejecta_masses
     case = _load(args)
-    result = ejecta_masses(case)
+    result = ejecta_masses(case, args.fast_speed * 1e3)
     summary = {"case": case.name, **result.summary()}
     if not args.no_check:
         if case.log_info is None:

@@ -43,6 +43,7 @@ class EjectaMasses:
     fragments_all: int | None
     front_fast: float = math.nan  # kg, particles faster than FAST_SPEED
     rear_fast: float = math.nan
+    fast_speed: float = FAST_SPEED   # m/s
 
     @property
     def total(self) -> float:
@@ -56,10 +57,11 @@ class EjectaMasses:
                 "rear_fragments": self.fragments_rear,
                 "front_fast_ejecta_mass_mg": self.front_fast * mg,
                 "rear_fast_ejecta_mass_mg": self.rear_fast * mg,
-                "fast_ejecta_speed_km_s": FAST_SPEED * 1e-3}
+                "fast_ejecta_speed_km_s": self.fast_speed * 1e-3}
 
 
-def ejecta_masses(case: Case) -> EjectaMasses:
+def ejecta_masses(case: Case, fast_speed: float = FAST_SPEED) -> EjectaMasses:
+    """Masses by class; the fast part: particles faster than fast_speed (m/s)."""
     classes = case.classes
     masses = case.masses
     sums = [float(masses[classes == k].sum()) for k in (0, 1, 2)]
@@ -70,10 +72,12 @@ def ejecta_masses(case: Case) -> EjectaMasses:
         fragments = [len(np.unique(ids[classes == 1])), len(np.unique(ids[classes == 2])),
                      len(np.unique(ids[classes >= 0]))]
     frame = case.frame
-    fast = np.sqrt(frame["vx"] ** 2 + frame["vy"] ** 2 + frame["vz"] ** 2) > FAST_SPEED
+    if not fast_speed >= 0.0:
+        raise ValueError(f"fast-ejecta speed {fast_speed:g} m/s: expected a speed >= 0")
+    fast = np.sqrt(frame["vx"] ** 2 + frame["vy"] ** 2 + frame["vz"] ** 2) > fast_speed
     fast_sums = [float(masses[(classes == k) & fast].sum()) for k in (1, 2)]
     return EjectaMasses(sums[1], sums[2], sums[0], counts[1], counts[2], counts[0], *fragments,
-                        *fast_sums)
+                        *fast_sums, fast_speed)
 
 
 @dataclass

@@ -27,6 +27,7 @@ class Options:
     cloud: dict = field(default_factory=dict)      # keywords of debris_cloud
     cloud_plot: dict = field(default_factory=dict) # keywords of plot_cloud
     check: bool = True                             # cross-check the ejecta with the log
+    fast_speed: float = 100.0                      # m/s, the ejecta's fast part
     plots: bool = True
 
 
@@ -66,7 +67,7 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
     summary = case_header(case)
     crater = measure_crater(case, **options.crater)
     summary.update(crater.summary())
-    masses = ejecta_masses(case)
+    masses = ejecta_masses(case, options.fast_speed)
     summary.update(masses.summary())
     if options.check:
         if case.log_info is None:

@@ -108,3 +108,16 @@ def test_fast_part_counts_only_ejecta_faster_than_a_tenth_of_a_km_per_s(tmp_path
     summary = result.summary()
     assert summary["front_fast_ejecta_mass_mg"] == pytest.approx(3 * m1 * 1e6, rel=1e-9)
     assert summary["fast_ejecta_speed_km_s"] == 0.1
+
+
+def test_fast_speed_is_a_choice_of_the_command_line(tmp_path, capsys):
+    import json
+    from analysis.cli import main
+    _write(tmp_path)
+    # every ejecta particle of _last() is at rest: none is faster than 0 km/s either
+    assert main(["ejecta", str(tmp_path), "--fast-speed", "0", "--json"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    assert got["front_fast_ejecta_mass_mg"] == 0.0 and got["fast_ejecta_speed_km_s"] == 0.0
+    with pytest.raises(SystemExit):
+        main(["ejecta", str(tmp_path), "--fast-speed", "-0.1"])
+    assert "expected a speed >= 0 (km/s)" in capsys.readouterr().err
