@@ -27,27 +27,28 @@ converged answer and a combined uncertainty U from three measured sources:
   for the answers the regression covers.
 
 U = sqrt(u^2 + (e f)^2 + u_roundoff^2): the sources are independent. Lengths and masses are
-not negative, so the interval f +- U is cut at 0 (`low`).
-
-* **read-out time** (the time study, one folder per case under --time DIR with the answers of
-  one run of the case at several times, `analysis all --time T --json`, any <name>.json, and the
-  read-out rule's judgment at its last time, readout.json): with q_early the answer at the
-  preset's read-out time and q_late the one at the study's last time t_end, f is carried to
-  t_end. How the spacing and edge corrections carry is not measured (the spacing study ran to
-  the preset's time): the run's growth may scale them, f r with r = q_late / q_early, or add to
-  them, f + q_late - q_early. f_t is the middle of the two and half their difference is a part of
-  U_t; the relative U / f of the preset's time is another (scaled to f_t). An answer that is 0
-  at the preset's time and not at t_end (a hole that opens later, rear ejecta that come off
-  later) takes f_t = f + q_late - q_early, with no spacing estimate. The time study's own
-  movement, its change over the read-out window (the rule's largest |q(t) - q(t_end)| from
-  readout.json for the quantities it judges, else over the answers files inside the window), is
-  the third part, relative to q_late, and the answer is marked converged in time when that
-  change is within the rule's tolerance (or its floor). Without a time study the answers are those at the preset's read-out time; where the
-  case has a read-out judgment (the --json output of analysis readout, readout.json beside
-  answers.json, or <stem>.readout.json beside an answers file <stem>.json) its trend per us is
-  reported beside each answer it covers. An answer the preset does not measure
+not negative, so the interval f +- U is cut at 0 (`low`). An answer the preset does not measure
 (no hole: not perforated) and an answer that is 0 (no rear ejecta) keep the estimate 0, unless the
 resolution study of that case found otherwise: a relative bias says nothing about them.
+
+**Read-out time** (the time study, one folder per case under --time DIR with the answers of one
+run of the case at several times, any <name>.json from `analysis all --time T --json`, and the
+read-out rule's judgment at its last time, readout.json). With q_early that run's answer at the
+preset's read-out time and q_late its answer at its last time t_end, f is carried to t_end. How
+the spacing and edge corrections carry is not measured (the spacing study ran to the preset's
+time): the run's growth may scale them, f r with r = q_late / q_early, or add to them,
+f + q_late - q_early. f_t is the middle of the two, and U_t has three parts: half their
+difference, the relative U / f of the preset's time (times f_t), and the run's own movement, its
+change over the read-out window (the rule's largest |q(t) - q(t_end)| from readout.json for the
+quantities it judges, else over the answers files inside the window) relative to q_late. An
+answer that is 0 at the preset's time and not at t_end (a hole that opens later, rear ejecta that
+come off later) takes f_t = f + q_late - q_early, without a spacing estimate. The answer is
+converged in time when that change is within the rule's tolerance (or its floor).
+
+Without a time study the answers are those at the preset's read-out time; where the case has a
+read-out judgment (the --json output of analysis readout, readout.json beside answers.json, or
+<stem>.readout.json beside an answers file <stem>.json) its trend per us is reported beside each
+answer it covers.
 """
 from __future__ import annotations
 
@@ -227,7 +228,7 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
         parts = [big_u / f * f_t, 0.5 * abs(scaled - shifted)]
     else:
         # nothing at the preset's time to carry: the study's value, without a spacing estimate
-        r, f_t = None, q_late + (f or 0.0) - (q_early or 0.0)
+        r, f_t = None, max(q_late + (f or 0.0) - (q_early or 0.0), 0.0)
         result.spacing_method = "none"
     result.time_factor = r
     if change is not None:
