@@ -42,8 +42,10 @@ difference, the relative U / f of the preset's time (times f_t), and the run's o
 change over the read-out window (the rule's largest |q(t) - q(t_end)| from readout.json for the
 quantities it judges, else over the answers files inside the window) relative to q_late. An
 answer that is 0 at the preset's time and not at t_end (a hole that opens later, rear ejecta that
-come off later) takes f_t = f + q_late - q_early, without a spacing estimate. The answer is
-converged in time when that change is within the rule's tolerance (or its floor).
+come off later), or whose estimate at the preset's time is 0 (a hole that the spacing study
+closes), takes f_t = max(f + q_late - q_early, 0) with the preset's U as it is and the change
+unscaled. The answer is converged in time when that change is within the rule's tolerance (or its
+floor).
 
 Without a time study the answers are those at the preset's read-out time; where the case has a
 read-out judgment (the --json output of analysis readout, readout.json beside answers.json, or
@@ -227,12 +229,15 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
         f_t = 0.5 * (scaled + shifted)
         parts = [big_u / f * f_t, 0.5 * abs(scaled - shifted)]
     else:
-        # nothing at the preset's time to carry: the study's value, without a spacing estimate
+        # nothing at the preset's time to scale: shifted only, the preset's U kept as it is (a
+        # hole that the spacing study closes keeps that study's spread)
         r, f_t = None, max(q_late + (f or 0.0) - (q_early or 0.0), 0.0)
-        result.spacing_method = "none"
+        parts = [big_u]
+        if not big_u:
+            result.spacing_method = "none"
     result.time_factor = r
     if change is not None:
-        parts.append(change * (f_t / q_late) if q_late else change)
+        parts.append(change * (f_t / q_late) if r is not None and q_late else change)
     result.estimate = f_t
     result.uncertainty = math.sqrt(sum(p * p for p in parts)) if parts else None
     if result.uncertainty is not None:

@@ -259,3 +259,28 @@ def test_time_study_without_the_preset_time_is_refused(studies):
                                               12.0: {"crater_diameter_mm": 4.0}})
     with pytest.raises(AnalysisError, match="no answers at the preset's read-out time 4 us"):
         uncertainty([case], studies / "resolution", studies / "plate", time_root=root)
+
+
+def test_an_answer_the_spacing_study_sets_to_zero_keeps_its_spread_in_time(studies):
+    # v7_t1's own study: its hole is 4 - 2 dx; machine one whose finest spacing closes it
+    folder = studies / "resolution" / "v7_t1"
+    for path, hole in zip(sorted(folder.glob("dx*.json"), reverse=True), (1.0, 0.6, 0.0)):
+        a = json.loads(path.read_text())
+        a["hole_diameter_mm"] = hole
+        path.write_text(json.dumps(a))
+    case = preset_file(studies, "v7_t1", 1.0, {"hole_diameter_mm": 1.0})
+    a = json.loads(case.read_text())
+    a["time_us"] = 4.0
+    case.write_text(json.dumps(a))
+    at_preset = run(studies, [case])["cases"]["v7_t1"]["answers"]["hole_diameter_mm"]
+    assert at_preset["estimate"] == 0.0 and at_preset["uncertainty"] > 0.5
+    root = time_study(studies, "v7_t1", 1.0, {
+        4.0: {"hole_diameter_mm": 1.0}, 9.0: {"hole_diameter_mm": 0.95},
+        12.0: {"hole_diameter_mm": 0.85}})
+    hole = uncertainty([case], studies / "resolution", studies / "plate",
+                       studies / "reference.json", time_root=root)["cases"]["v7_t1"]["answers"][
+        "hole_diameter_mm"]
+    # shifted by -0.15 mm and cut at 0; the spacing spread and the 0.1 mm change stay
+    assert hole["estimate"] == 0.0 and hole["time_factor"] is None
+    assert hole["uncertainty"] == pytest.approx(math.hypot(at_preset["uncertainty"], 0.1))
+    assert hole["spacing_method"] == "studied"
