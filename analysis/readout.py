@@ -1,7 +1,8 @@
 """Read-out time: are a case's answers converged in simulated time?
 
 The answers of an impact (front crater diameter, hole diameter, front and rear ejecta mass and
-their parts faster than 0.1 km/s, largest fragment) keep changing while the crater grows, the plate rings and fragments separate.
+their parts faster than 0.1 km/s, largest fragment) keep changing while the crater grows, the
+plate rings and fragments separate.
 A case is read out at its last dump frame t_end. The rule (doc/analysis.md, section "Read-out
 time"):
 

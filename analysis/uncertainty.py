@@ -183,6 +183,28 @@ def _time_floor(name: str, answers: dict) -> float:
     return 0.0
 
 
+def window_change(series: list[dict], name: str, window: float = 0.25):
+    """(largest |q(t) - q(t_end)|, slope per us) of an answer over the answers files inside the
+    read-out window of a time study ordered by time; (None, None) with fewer than two files there
+    or a file without the answer. A file counts from the window's start less the 2 % that
+    `analysis all --time` allows between the time asked for and the frame's."""
+    t_end = series[-1]["time_us"]
+    inside = [a for a in series if a.get("time_us", -1) >= (1 - window) * t_end * 0.98]
+    values = [_value(a, name) for a in inside]
+    if len(inside) < 2 or None in values:
+        return None, None
+    change = max(abs(v - values[-1]) for v in values)
+    span = inside[-1]["time_us"] - inside[0]["time_us"]
+    return change, ((values[-1] - values[0]) / span if span > 0 else None)
+
+
+def time_converged(name: str, late: dict, change: float | None, relative: float = 0.02) -> bool:
+    """The read-out rule: the change over the window within the tolerance or the floor."""
+    q = _value(late, name)
+    return (change is not None and q is not None
+            and change <= max(relative * abs(q), _time_floor(name, late)))
+
+
 def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | None,
                study: dict) -> None:
     """Carry f and U from the preset's read-out time to the time study's last time."""
@@ -203,21 +225,13 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
     window = (study["readout"] or {}).get("window", 0.25)
     relative = (study["readout"] or {}).get("relative_tolerance", 0.02)
     if judged is not None and judged.get("change") is not None:
-        change = judged["change"]
-        trend = judged.get("trend_per_us")
+        change, trend = judged["change"], judged.get("trend_per_us")
     else:
-        # a file counts from the window's start, less the 2 % that `analysis all --time` allows
-        inside = [a for a in series if a.get("time_us", -1) >= (1 - window) * t_end * 0.98]
-        values = [_value(a, name) for a in inside]
-        change = (max(abs(v - q_late) for v in values)
-                  if len(inside) >= 2 and None not in values else None)
-        span = inside[-1]["time_us"] - inside[0]["time_us"] if len(inside) >= 2 else 0.0
-        trend = (q_late - values[0]) / span if change is not None and span > 0 else None
+        change, trend = window_change(series, name, window)
     result.time_late_us, result.time_early, result.time_late = t_end, q_early, q_late
     result.time_change = change
     result.trend_per_us = trend
-    result.time_converged = (change is not None
-                             and change <= max(relative * abs(q_late), _time_floor(name, late)))
+    result.time_converged = time_converged(name, late, change, relative)
     result.estimate_at_preset_time = result.estimate
     f, big_u = result.estimate, result.uncertainty or 0.0
     parts = []

@@ -8,11 +8,14 @@ Reads, per case folder, the answers at several times (`<name>.json` from `python
 `python3 -m analysis readout <case> --json`). Each cell is `value at the first time -> value at
 the last`, with `*` where the rule finds the quantity still moving over its window at the last
 time (its trend per us in brackets); for the answers the rule does not judge (the scars), the
-same test on the answers files inside the window (2 %, floor a quarter spacing).
+same test on the answers files inside the window (analysis.uncertainty.window_change).
 """
 import json
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from analysis.uncertainty import time_converged, window_change  # noqa: E402
 
 COLUMNS = [("crater_diameter_mm", "crater (mm)"), ("hole_diameter_mm", "hole (mm)"),
            ("front_ejecta_mass_mg", "front ejecta (mg)"),
@@ -27,21 +30,6 @@ def number(value) -> str:
     return "-" if value is None or value != value else f"{value:.3g}"
 
 
-def window_judgment(series, name, window=0.25, relative=0.02):
-    """The read-out rule on the answers files inside the last window (None: fewer than two)."""
-    last = series[-1]
-    # a file counts from the window's start, less the 2 % of `analysis all --time`
-    inside = [a for a in series if a["time_us"] >= (1 - window) * last["time_us"] * 0.98]
-    values = [a.get(name) for a in inside]
-    if len(inside) < 2 or any(v is None for v in values):
-        return None
-    change = max(abs(v - values[-1]) for v in values)
-    allowed = max(relative * abs(values[-1]), 0.25 * last["dx_mm"])
-    span = inside[-1]["time_us"] - inside[0]["time_us"]
-    return {"converged": change <= allowed,
-            "trend_per_us": (values[-1] - values[0]) / span if span > 0 else None}
-
-
 def row(folder: Path) -> str:
     series = sorted((json.loads(p.read_text()) for p in folder.glob("*.json")
                      if p.name != "readout.json"), key=lambda a: a["time_us"])
@@ -53,7 +41,9 @@ def row(folder: Path) -> str:
         cell = f"{number(first.get(name))} -> {number(last.get(name))}"
         q = judged.get(name)
         if q is None:
-            q = window_judgment(series, name)
+            change, trend = window_change(series, name)
+            q = None if change is None else {"converged": time_converged(name, last, change),
+                                             "trend_per_us": trend}
         if q is not None and not q["converged"]:
             trend = q.get("trend_per_us")
             cell += f"* ({trend:+.2g}/us)" if trend is not None else "*"
