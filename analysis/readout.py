@@ -98,6 +98,16 @@ def frame_times(dump: str | Path, log_info=None) -> list[tuple[int, float | None
     return times
 
 
+def floor_of(kind: str, dx_mm: float) -> float:
+    """The rule's floor of a quantity kind: a quarter spacing (mm) for a length, four plate
+    particles (mg) for a mass, none for anything else (a speed)."""
+    if kind == "length":
+        return LENGTH_FLOOR_SPACINGS * dx_mm
+    if kind == "mass":
+        return MASS_FLOOR_PARTICLES * PLATE_DENSITY * (dx_mm * 1e-3) ** 3 * MG
+    return 0.0
+
+
 def frame_at_time(times: list[tuple[int, float | None]], time_us: float,
                   tolerance: float = 0.02) -> int:
     """Index of the frame nearest to time_us among frame_times()'s (step, time) list; an error
@@ -177,13 +187,11 @@ def readout(folder: str | Path, window: float = 0.25, relative: float = 0.02,
             value = answers[name]
             series[name].append(float(value) if value is not None else None)
     dx_mm = last.geometry.dx * 1e3
-    particle_mg = PLATE_DENSITY * last.geometry.dx ** 3 * MG
-    floors = {"length": LENGTH_FLOOR_SPACINGS * dx_mm, "mass": MASS_FLOOR_PARTICLES * particle_mg}
     result = Readout(last.name, t_end * 1e6, window, relative, len(inside))
     # frames that cover less than half the window cannot show that nothing moves over it
     covered = times_us[-1] - times_us[0] >= 0.5 * window * t_end * 1e6 * (1 - 1e-9)
     for name, kind in QUANTITIES.items():
-        judged = judge(name, times_us, series[name], relative, floors[kind])
+        judged = judge(name, times_us, series[name], relative, floor_of(kind, dx_mm))
         if not covered and judged.converged:
             judged.converged = False
             judged.reason = (f"the frames in the window span {times_us[-1] - times_us[0]:.3g} us, "

@@ -61,7 +61,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from analysis.case import AnalysisError
-from analysis.readout import LENGTH_FLOOR_SPACINGS, MASS_FLOOR_PARTICLES, PLATE_DENSITY
+from analysis.readout import floor_of
 from analysis.resolution import QUANTITIES, answer_value, resolution
 
 PRESET_PLATE = "side8_held"            # the quick preset's plate
@@ -172,15 +172,10 @@ def time_studies(root: str | Path | None) -> dict:
     return studies
 
 
-# the read-out rule's floors (analysis.readout): a quarter spacing for lengths, 4 plate particles
-# for masses; none for speeds
 def _time_floor(name: str, answers: dict) -> float:
-    dx_mm = answers.get("dx_mm") or 0.0
-    if name.endswith("_mm"):
-        return LENGTH_FLOOR_SPACINGS * dx_mm
-    if name.endswith("_mg"):
-        return MASS_FLOOR_PARTICLES * PLATE_DENSITY * (dx_mm * 1e-3) ** 3 * 1e6
-    return 0.0
+    """The read-out rule's floor (analysis.readout.floor_of) of an answer, by its unit."""
+    kind = "length" if name.endswith("_mm") else "mass" if name.endswith("_mg") else "other"
+    return floor_of(kind, answers.get("dx_mm") or 0.0)
 
 
 def window_change(series: list[dict], name: str, window: float = 0.25):
@@ -205,6 +200,22 @@ def time_converged(name: str, late: dict, change: float | None, relative: float 
             and change <= max(relative * abs(q), _time_floor(name, late)))
 
 
+def time_judgment(study: dict, name: str) -> tuple[float | None, float | None, bool | None]:
+    """(change over the read-out window at t_end, trend per us, converged) of an answer of a time
+    study: the rule's own judgment (readout.json) for the quantities it judges, else the same
+    test on the answers files inside the window; converged is None when neither can judge it."""
+    readout = study["readout"] or {}
+    judged = readout.get("quantities", {}).get(name)
+    if judged is not None and judged.get("change") is not None:
+        return judged["change"], judged.get("trend_per_us"), bool(judged["converged"])
+    change, trend = window_change(study["answers"], name, readout.get("window", 0.25))
+    if judged is None and change is None:
+        return None, None, None
+    late = study["answers"][-1]
+    return change, trend, time_converged(name, late, change,
+                                         readout.get("relative_tolerance", 0.02))
+
+
 def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | None,
                study: dict) -> None:
     """Carry f and U from the preset's read-out time to the time study's last time."""
@@ -221,17 +232,10 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
     q_early, q_late = _value(early, name), _value(late, name)
     if q_late is None:
         return
-    judged = (study["readout"] or {}).get("quantities", {}).get(name)
-    window = (study["readout"] or {}).get("window", 0.25)
-    relative = (study["readout"] or {}).get("relative_tolerance", 0.02)
-    if judged is not None and judged.get("change") is not None:
-        change, trend = judged["change"], judged.get("trend_per_us")
-    else:
-        change, trend = window_change(series, name, window)
+    change, trend, converged = time_judgment(study, name)
     result.time_late_us, result.time_early, result.time_late = t_end, q_early, q_late
-    result.time_change = change
-    result.trend_per_us = trend
-    result.time_converged = time_converged(name, late, change, relative)
+    result.time_change, result.trend_per_us = change, trend
+    result.time_converged = converged is True
     result.estimate_at_preset_time = result.estimate
     f, big_u = result.estimate, result.uncertainty or 0.0
     parts = []

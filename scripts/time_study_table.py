@@ -8,14 +8,13 @@ Reads, per case folder, the answers at several times (`<name>.json` from `python
 `python3 -m analysis readout <case> --json`). Each cell is `value at the first time -> value at
 the last`, with `*` where the rule finds the quantity still moving over its window at the last
 time (its trend per us in brackets); for the answers the rule does not judge (the scars), the
-same test on the answers files inside the window (analysis.uncertainty.window_change).
+same test on the answers files inside the window (analysis.uncertainty.time_judgment).
 """
-import json
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from analysis.uncertainty import time_converged, window_change  # noqa: E402
+from analysis.uncertainty import _case_key, time_judgment, time_studies  # noqa: E402
 
 COLUMNS = [("crater_diameter_mm", "crater (mm)"), ("hole_diameter_mm", "hole (mm)"),
            ("front_ejecta_mass_mg", "front ejecta (mg)"),
@@ -30,22 +29,14 @@ def number(value) -> str:
     return "-" if value is None or value != value else f"{value:.3g}"
 
 
-def row(folder: Path) -> str:
-    series = sorted((json.loads(p.read_text()) for p in folder.glob("*.json")
-                     if p.name != "readout.json"), key=lambda a: a["time_us"])
-    judged = json.loads((folder / "readout.json").read_text())["quantities"]
-    first, last = series[0], series[-1]
+def row(case: str, study: dict) -> str:
+    first, last = study["answers"][0], study["answers"][-1]
     perforated = "/".join("yes" if a.get("perforated") else "no" for a in (first, last))
-    cells = [folder.name, f"{first['time_us']:.3g} -> {last['time_us']:.3g}", perforated]
+    cells = [case, f"{first['time_us']:.3g} -> {last['time_us']:.3g}", perforated]
     for name, _ in COLUMNS:
         cell = f"{number(first.get(name))} -> {number(last.get(name))}"
-        q = judged.get(name)
-        if q is None:
-            change, trend = window_change(series, name)
-            q = None if change is None else {"converged": time_converged(name, last, change),
-                                             "trend_per_us": trend}
-        if q is not None and not q["converged"]:
-            trend = q.get("trend_per_us")
+        change, trend, converged = time_judgment(study, name)
+        if converged is False:
             cell += f"* ({trend:+.2g}/us)" if trend is not None else "*"
         cells.append(cell)
     return "| " + " | ".join(cells) + " |"
@@ -55,10 +46,9 @@ def main(root: str) -> None:
     head = ["case", "t (us)", "perforated"] + [title for _, title in COLUMNS]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
-    folders = sorted((p for p in Path(root).iterdir() if (p / "readout.json").is_file()),
-                     key=lambda p: (float(p.name.split("_t")[1]), float(p.name[1:].split("_")[0])))
-    for folder in folders:
-        print(row(folder))
+    studies = time_studies(root)
+    for case in sorted(studies, key=_case_key):
+        print(row(case, studies[case]))
 
 
 if __name__ == "__main__":
