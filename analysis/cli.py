@@ -238,6 +238,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resolution", default="quick", help="preset subfolder (default quick)")
     p.add_argument("--out", default="doc/validation.md", help="report (default doc/validation.md)")
     p.add_argument("--images", default="doc/images", help="folder of the plots (doc/images)")
+    p.add_argument("--late", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
+                   help="read-out time study (<DIR>/<case>/t<T>us.json): its last answers get "
+                   "section 7, the same comparisons read later (the repository's "
+                   "doc/data/time20; 'none': no section)")
     p.add_argument("--planar", action="store_true",
                    help="also run the planar deck tests of tests/decks (bin/sph-lmp and a built "
                    "plugin needed; a few minutes on one core) and report their measured values")
@@ -399,7 +403,8 @@ def _validate(args) -> int:
     planar = None
     if args.planar:
         planar = run_planar_decks(Path(__file__).resolve().parents[1])
-    out = write_report(args.matrix_dir, args.out, args.images, args.resolution, planar)
+    out = write_report(args.matrix_dir, args.out, args.images, args.resolution, planar,
+                       None if args.late == "none" else args.late)
     print(f"validation report {out}, plots {Path(args.images) / 'validation_*.png'}")
     return 1 if planar and planar[0] != 0 else 0
 

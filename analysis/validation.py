@@ -30,6 +30,9 @@ from analysis.references import ballistic, crater_shape, hole, shock, study
 from analysis.references.materials import (A2024_T3, A6061_T6, PROJECTILE_DIAMETER_MM,
                                            STEINBERG_2024, STEINBERG_6061_T6)
 
+# the repository's read-out time study, the default of `validate --late`
+DEFAULT_LATE = Path(__file__).resolve().parents[1] / "doc" / "data" / "time20"
+
 HAND_BEGIN = "<!-- hand-written: begin (kept as it is by python3 -m analysis validate) -->"
 HAND_END = "<!-- hand-written: end -->"
 HAND_PLACEHOLDER = ("## Why we disagree (hand-written)\n\n"
@@ -84,6 +87,42 @@ def read_cases(matrix_dir: str | Path, resolution: str = "quick") -> list[Case]:
                                 f"scripts/run_matrix.py --analyse first")
     cases.sort(key=lambda c: (c.thickness, c.speed))
     return cases
+
+
+def read_late_cases(time_dir: str | Path) -> list[Case]:
+    """The last answers of each read-out time study in time_dir (`<case>/t<T>us.json`, written by
+    `python3 -m analysis all <case> --time T --json`; doc/impact_decks.md, section Read-out
+    time), as cases: the answers read at the latest time each case was run to."""
+    from analysis.uncertainty import time_studies
+    cases = []
+    for name, found in time_studies(time_dir).items():
+        answers = found["answers"][-1]
+        speed, thickness = speed_and_thickness(name)
+        if math.isnan(speed):
+            speed = answers.get("impact_speed_km_s", math.nan)
+        if math.isnan(thickness):
+            thickness = answers.get("thickness_mm", math.nan)
+        cases.append(Case(name, float(speed), float(thickness), answers))
+    cases.sort(key=lambda c: (c.thickness, c.speed))
+    return cases
+
+
+def late_rows(rows: list[dict], late: list[Case], early_rows: list[dict], key: str) -> list[dict]:
+    """rows (of the late cases) with the time each was read at and, from early_rows (the same
+    comparison in the preset's matrix), what `key` was there."""
+    by_name = {row["case"]: row for row in rows}
+    early = {row["case"]: row for row in early_rows}
+    out = []
+    for c in late:
+        row = by_name.get(c.name)
+        if row is None:
+            continue
+        row = {"case": row["case"], "read at (us)": c.get("time_us"),
+               **{k: v for k, v in row.items() if k != "case"}}
+        if c.name in early:
+            row[f"{key} at the preset's time"] = early[c.name].get(key)
+        out.append(row)
+    return out
 
 
 def read_presets(matrix_dir: str | Path, resolution: str = "quick") -> dict:
@@ -198,9 +237,11 @@ def limit_rows(cases: list[Case]) -> list[dict]:
     return rows
 
 
-def depth_rows(cases: list[Case]) -> list[dict]:
-    """Front crater depth on the thickest plate against Cour-Palais P_inf (semi-infinite)."""
-    thickest = max(c.thickness for c in cases)
+def depth_rows(cases: list[Case], thickest: float | None = None) -> list[dict]:
+    """Front crater depth on the thickest plate (of the cases, or `thickest` mm) against
+    Cour-Palais P_inf (semi-infinite)."""
+    if thickest is None:
+        thickest = max(c.thickness for c in cases)
     rows = []
     for c in (c for c in cases if c.thickness == thickest):
         p_inf = float(ballistic.crater_depth_mm(c.speed))
@@ -622,6 +663,52 @@ def hand_written_part(path: Path) -> str:
     return HAND_PLACEHOLDER
 
 
+def _late_flag(late_dir) -> str:
+    """How the report's command line names its read-out time study ('' for the default)."""
+    if late_dir is None:
+        return " --late none"
+    return "" if Path(late_dir).resolve() == DEFAULT_LATE else f" --late {late_dir}"
+
+
+def _display(path) -> str:
+    """A path as the report shows it: relative to the repository when inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(DEFAULT_LATE.parents[2]))
+    except ValueError:
+        return str(path)
+
+
+def _late_section(late: list[Case], early: list[Case], late_dir, thickest: float) -> str:
+    """Section 7: the ballistic limit, crater depth and hole read at the read-out time study's
+    last time, with their own list of disagreements."""
+    text = []
+    w = text.append
+    dx = sorted({f"{c.get('dx_mm'):g}" for c in late if c.get("dx_mm") is not None})
+    w("\n## 7. Read later: the read-out time study\n")
+    w(f"The same comparisons for the {len(late)} cases of the read-out time study in "
+      f"`{_display(late_dir)}` ({', '.join(dx) or '?'} mm spacing; doc/impact_decks.md, section Read-out "
+      "time, says on which plate and to which cap they were run), each read at the last time "
+      "it was run to. The last column is the same comparison in sections 1-4, at the preset's "
+      "time.\n")
+    b_rows = late_rows(ballistic_rows(late), late, ballistic_rows(early), "ours")
+    w(_table([{k: v for k, v in row.items() if k != "P_inf (mm)"} for row in b_rows]))
+    d_rows = late_rows(depth_rows(late, thickest), late, depth_rows(early, thickest),
+                       "depth (mm)")
+    w(f"\nCrater depth on the {thickest:g} mm plate:\n")
+    w(_table(d_rows) if d_rows else f"(no {thickest:g} mm case in the time study)\n")
+    h_rows = late_rows(hole_rows(late), late, hole_rows(early), "D_h (mm)")
+    w("\nHole diameter:\n")
+    w(_table(h_rows))
+    beyond, within = _disagreements({"ballistic limit (late)": b_rows,
+                                     "crater depth (late)": d_rows,
+                                     "hole diameter (late)": h_rows})
+    w("\nRead late, beyond the scatter of the reference:\n")
+    w("\n".join(beyond) + "\n" if beyond else "None.\n")
+    w("Read late, within the scatter:\n")
+    w("\n".join(within) + "\n" if within else "None.\n")
+    return "\n".join(text)
+
+
 def _sources_table() -> str:
     sources = [ballistic.COUR_PALAIS, ballistic.ROCKWELL, ballistic.FISH_SUMMERS,
                crater_shape.CRATER_SHAPE, hole.MAIDEN, hole.HOLE_BOUND, shock.STEINBERG,
@@ -642,9 +729,11 @@ def _span(values: list[float]) -> str:
 
 def write_report(matrix_dir: str | Path, out: str | Path = "doc/validation.md",
                  images: str | Path = "doc/images", resolution: str = "quick",
-                 planar: tuple[int, list[str], str] | None = None) -> Path:
+                 planar: tuple[int, list[str], str] | None = None,
+                 late_dir: str | Path | None = None) -> Path:
     matrix_dir, out, images = Path(matrix_dir), Path(out), Path(images)
     cases = read_cases(matrix_dir, resolution)
+    late = read_late_cases(late_dir) if late_dir is not None else []
     presets = read_presets(matrix_dir, resolution)
     hand = hand_written_part(out)
     rel = lambda p: os.path.relpath(p, out.parent)  # noqa: E731
@@ -670,7 +759,9 @@ def write_report(matrix_dir: str | Path, out: str | Path = "doc/validation.md",
     w("# Validation against independent references\n")
     w(f"Generated by `/usr/bin/python3 -m analysis validate {matrix_dir}"
       f"{'' if resolution == 'quick' else ' --resolution ' + resolution} --out {out} "
-      f"--images {images}{' --planar' if planar else ''}` (analysis/validation.py) from "
+      f"--images {images}{' --planar' if planar else ''}"
+      f"{_late_flag(late_dir)}` "
+      f"(analysis/validation.py) from "
       f"{len(cases)} cases of `{case_root(matrix_dir, resolution)}` "
       f"(the `answers.json` of each case): spacing {', '.join(f'{x:g}' for x in dx)} mm, plate "
       f"side {presets.get('side_mm', '?')} mm, answers read at {_span(times)} us, symmetry "
@@ -781,6 +872,9 @@ def write_report(matrix_dir: str | Path, out: str | Path = "doc/validation.md",
           "measured-against-reference lines (SI units: Pa, m/s, K):\n")
         w("```\n" + "\n".join(measured) + "\n```\n")
     w(f"![Hugoniots]({rel(plots['hugoniot'])})\n")
+
+    if late:
+        w(_late_section(late, cases, late_dir, thickest))
 
     w("\n## Disagreements\n")
     sections = {"ballistic limit": b_rows + l_rows, "crater depth": d_rows,

@@ -311,3 +311,45 @@ def test_front_dispersal_at_10_kms_needs_a_growth_beyond_the_lower_speeds(tmp_pa
     row = next(l for l in out.read_text().splitlines() if l.startswith("| at 10 km/s"))
     assert ("reproduced: the largest front ejecta grow" in row) == reproduced
     assert ("**not reproduced**" in row) == (not reproduced)
+
+
+def test_late_section_reads_each_time_studys_last_answers(tmp_path):
+    """Section 7: the time study's last answers against the same references, beside the preset
+    matrix's verdict; a case that perforates late is a disagreement there, not in sections 1-4."""
+    matrix = _matrix(tmp_path, {
+        # 2 mm at 3 km/s: Cour-Palais detached spall (t/t_perf 1.05); at 4 us a scab only
+        "v3_t2": _answers("v3_t2", False, 0.0, 0.2),
+        "v3_t4": _answers("v3_t4", False, 0.0, 0.0, depth=1.0, status="measured"),
+    })
+    late = tmp_path / "time"
+    for name, t, answers in (
+            ("v3_t2", 4.0, _answers("v3_t2", False, 0.0, 0.2)),
+            ("v3_t2", 12.0, _answers("v3_t2", True, 0.4, 17.0)),
+            ("v3_t4", 4.0, _answers("v3_t4", False, 0.0, 0.0, depth=1.0, status="measured")),
+            ("v3_t4", 9.0, _answers("v3_t4", False, 0.0, 0.0, depth=2.0, status="measured"))):
+        (late / name).mkdir(parents=True, exist_ok=True)
+        (late / name / f"t{t:g}us.json").write_text(json.dumps({**answers, "time_us": t}))
+    out = tmp_path / "validation.md"
+    write_report(matrix, out, tmp_path / "images", late_dir=late)
+    text = out.read_text()
+    early = text[text.index("## 1."):text.index("## 7.")]
+    section7 = text[text.index("## 7."):text.index("\n## Disagreements")]
+    rows = {}                                   # the first table of the section: ballistic
+    for line in section7.splitlines():
+        if line.startswith("| v"):
+            rows.setdefault(line.split("|")[1].strip(), line)
+    assert "| 12 |" in rows["v3_t2"] and "| perforated |" in rows["v3_t2"]
+    assert rows["v3_t2"].rstrip().endswith("| detached spall |")  # the preset's verdict
+    assert "v3_t2: perforation disagrees, within the scatter" in section7
+    assert "v3_t2: perforation disagrees" not in early
+    # the 4 mm depth read at 9 us: 2.0 mm against P_inf 1.06, beyond; 1.0 at 4 us beside it
+    depth_line = next(l for l in section7.splitlines() if l.startswith("| v3_t4 | 9 |")
+                      and "measured" in l)
+    assert depth_line.rstrip().endswith("| 1 |")
+    assert "crater depth (late), v3_t4: verdict disagrees beyond the scatter" in section7
+    # the main list of disagreements is the preset's: 1.0 mm at 4 us agrees, nothing late
+    main_list = text[text.index("\n## Disagreements"):]
+    assert "crater depth, v3_t4" not in main_list and "(late)" not in main_list
+    # no time study: no section 7
+    write_report(matrix, out, tmp_path / "images", late_dir=None)
+    assert "## 7." not in out.read_text() and "--late none" in out.read_text()
