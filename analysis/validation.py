@@ -426,7 +426,10 @@ DECK_CHECKS = [
     ("spall plane f in front of the rear face (f = 16 spacings, 300 m/s)",
      "tests/decks/test_failure_regime.py::test_spall_plane_one_flyer_thickness_in_front_of_the_rear_face",
      "band centre within 3 spacings of f, scab f thick within 20 %"),
-    ("Hugoniot elastic limit (HEL)", "none", "not checked by any deck test"),
+    ("Hugoniot elastic limit (HEL) of 6061-T6, V = 300 m/s",
+     "tests/decks/test_elastic_precursor.py::test_precursor_carries_the_hugoniot_elastic_limit",
+     "-sigma_zz at the onset of yield within 5 % of the HEL, von Mises within 5 % of Y, "
+     "particle velocity within 5 % of HEL / (rho0 C_L)"),
 ]
 
 
@@ -463,9 +466,10 @@ def elastic_rows() -> list[dict]:
 
 PLANAR_TESTS = ["tests/decks/test_planar_impact.py",
                 "tests/decks/test_elastic_wave.py::test_longitudinal_wave_speed",
+                "tests/decks/test_elastic_precursor.py",
                 "tests/decks/test_failure_regime.py::test_shock_temperature_is_the_hugoniot_temperature",
                 "tests/decks/test_failure_regime.py::test_spall_plane_one_flyer_thickness_in_front_of_the_rear_face"]
-PRINTED = re.compile(r"^(V=|polynomial V=|Al\d{4}-T\d: measured|failed target layers)")
+PRINTED = re.compile(r"^(V=|polynomial V=|Al\d{4}-T\d: measured|HEL: measured|failed target layers)")
 
 
 def run_planar_decks(repo: Path, log=sys.stderr) -> tuple[int, list[str], str]:
