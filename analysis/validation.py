@@ -68,20 +68,25 @@ def case_root(matrix_dir: Path, resolution: str) -> Path:
     return sub if sub.is_dir() else matrix_dir
 
 
+def _named_case(name: str, answers: dict) -> Case:
+    """A case of a folder name v<speed>_t<thickness>, else of the speed and thickness its
+    answers record."""
+    speed, thickness = speed_and_thickness(name)
+    if math.isnan(speed):
+        speed = answers.get("impact_speed_km_s", math.nan)
+    if math.isnan(thickness):
+        thickness = answers.get("thickness_mm", math.nan)
+    return Case(name, float(speed), float(thickness), answers)
+
+
 def read_cases(matrix_dir: str | Path, resolution: str = "quick") -> list[Case]:
     root = case_root(Path(matrix_dir), resolution)
     cases = []
     # a run's case folders keep their answers in analysis/, a kept copy (doc/data) in the folder
     paths = sorted(root.glob("*/analysis/answers.json")) or sorted(root.glob("*/answers.json"))
     for path in paths:
-        answers = json.loads(path.read_text())
         name = path.parent.parent.name if path.parent.name == "analysis" else path.parent.name
-        speed, thickness = speed_and_thickness(name)
-        if math.isnan(speed):
-            speed = answers.get("impact_speed_km_s", math.nan)
-        if math.isnan(thickness):
-            thickness = answers.get("thickness_mm", math.nan)
-        cases.append(Case(name, float(speed), float(thickness), answers))
+        cases.append(_named_case(name, json.loads(path.read_text())))
     if not cases:
         raise FileNotFoundError(f"no {root}/<case>/analysis/answers.json (nor <case>/answers.json): run "
                                 f"scripts/run_matrix.py --analyse first")
@@ -94,15 +99,8 @@ def read_late_cases(time_dir: str | Path) -> list[Case]:
     `python3 -m analysis all <case> --time T --json`; doc/impact_decks.md, section Read-out
     time), as cases: the answers read at the latest time each case was run to."""
     from analysis.uncertainty import time_studies
-    cases = []
-    for name, found in time_studies(time_dir).items():
-        answers = found["answers"][-1]
-        speed, thickness = speed_and_thickness(name)
-        if math.isnan(speed):
-            speed = answers.get("impact_speed_km_s", math.nan)
-        if math.isnan(thickness):
-            thickness = answers.get("thickness_mm", math.nan)
-        cases.append(Case(name, float(speed), float(thickness), answers))
+    cases = [_named_case(name, found["answers"][-1])
+             for name, found in time_studies(time_dir).items()]
     cases.sort(key=lambda c: (c.thickness, c.speed))
     return cases
 

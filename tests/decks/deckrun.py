@@ -53,6 +53,31 @@ def run_ok(deck: str, workdir: Path, **kwargs) -> LammpsResult:
     return result
 
 
+def planar_column(spacing: float, target_layers: int, flyer_layers: int, speed: float,
+                  density: float, lateral: int = 4) -> str:
+    """The set-up of a symmetric planar impact in a laterally periodic column (uniaxial strain):
+    a target of type 1 (z from 0 to target_layers spacings) and, on top of it, a flyer of type 2
+    moving at -speed along z, on a simple cubic lattice, lateral x lateral sites across. The
+    caller adds the pair style, the fixes and the run."""
+    top = target_layers
+    return f"""units si
+atom_style atomic
+atom_modify map array
+boundary p p s
+newton on
+lattice sc {spacing}
+region box block 0 {lateral} 0 {lateral} -1 {target_layers + flyer_layers + 1} units lattice
+create_box 2 box
+region target block INF INF INF INF -0.5 {top - 0.5} units lattice
+region flyer block INF INF INF INF {top - 0.5} {top + flyer_layers - 0.5} units lattice
+create_atoms 1 region target
+create_atoms 2 region flyer
+mass * {density * spacing**3}
+group flyer type 2
+velocity flyer set 0 0 {-speed} units box
+"""
+
+
 def block_deck(material: str = "Al6061-T6", file: Path = LITERATURE, spacing: float = 1.0e-4,
                extent=(4, 4, 4), boundary: str = "s s s", density: float = 2703.0,
                fix_options: str = "", pair_options: str = "") -> str:

@@ -28,7 +28,7 @@ import numpy as np
 from analysis.dumpio import iter_dump
 from analysis.references import shock
 from analysis.references.materials import A6061_T6
-from deckrun import LITERATURE, run_ok
+from deckrun import LITERATURE, planar_column, run_ok
 
 SPACING = 1.0e-4
 TARGET_LAYERS, FLYER_LAYERS, LATERAL = 400, 200, 4
@@ -40,23 +40,8 @@ K = shock.bulk_modulus(A6061_T6.hugoniot)
 
 
 def deck() -> str:
-    top = TARGET_LAYERS
-    return f"""units si
-atom_style atomic
-atom_modify map array
-boundary p p s
-newton on
-lattice sc {SPACING}
-region box block 0 {LATERAL} 0 {LATERAL} -1 {TARGET_LAYERS + FLYER_LAYERS + 1} units lattice
-create_box 2 box
-region target block INF INF INF INF -0.5 {top - 0.5} units lattice
-region flyer block INF INF INF INF {top - 0.5} {top + FLYER_LAYERS - 0.5} units lattice
-create_atoms 1 region target
-create_atoms 2 region flyer
-mass * {A6061_T6.hugoniot.rho0 * SPACING**3}
-group flyer type 2
-velocity flyer set 0 0 {-V} units box
-pair_style sph/impact
+    return planar_column(SPACING, TARGET_LAYERS, FLYER_LAYERS, V, A6061_T6.hugoniot.rho0,
+                         LATERAL) + f"""pair_style sph/impact
 pair_coeff * * {LITERATURE} Al6061-T6 Al6061-T6
 fix sph all sph/impact h0 {1.2 * SPACING}
 neighbor {0.2 * SPACING} bin

@@ -19,7 +19,7 @@ import pytest
 from analysis.dumpio import iter_dump
 from analysis.references import shock
 from analysis.references.materials import Hugoniot
-from deckrun import run_ok
+from deckrun import planar_column, run_ok
 
 RHO0, C0, S1, GAMMA0, CV, T_ROOM = 2703.0, 5240.0, 1.40, 1.97, 896.0, 293.15
 SPACING = 1.0e-4
@@ -57,22 +57,7 @@ def walsh_christian_temperature(V_end):
 
 def planar_deck(material, V, target_layers, flyer_layers, time, every, pair_options=""):
     """Symmetric planar impact in a laterally periodic 4 x 4 column; z dump of the state."""
-    return f"""units si
-atom_style atomic
-atom_modify map array
-boundary p p s
-newton on
-lattice sc {SPACING}
-region box block 0 4 0 4 -1 {target_layers + flyer_layers + 1} units lattice
-create_box 2 box
-region target block INF INF INF INF -0.5 {target_layers - 0.5} units lattice
-region flyer block INF INF INF INF {target_layers - 0.5} {target_layers + flyer_layers - 0.5} units lattice
-create_atoms 1 region target
-create_atoms 2 region flyer
-mass * {RHO0 * SPACING**3}
-group flyer type 2
-velocity flyer set 0 0 {-V} units box
-pair_style sph/impact {pair_options}
+    return planar_column(SPACING, target_layers, flyer_layers, V, RHO0) + f"""pair_style sph/impact {pair_options}
 pair_coeff * * materials.sphimpact {material} {material}
 fix sph all sph/impact h0 {1.2 * SPACING}
 fix damage all sph/damage

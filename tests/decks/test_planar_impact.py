@@ -18,7 +18,7 @@ import pytest
 from analysis.dumpio import iter_dump
 from analysis.references.materials import Hugoniot
 from analysis.references.shock import polynomial_symmetric_impact_state, symmetric_impact_state
-from deckrun import run_ok
+from deckrun import planar_column, run_ok
 
 RHO0, C0, S1, GAMMA0, A = 2703.0, 5240.0, 1.40, 1.97, 0.48
 SPACING = 1.0e-4
@@ -61,23 +61,7 @@ def hugoniot_polynomial(V):
 
 
 def deck(material, V):
-    top = TARGET_LAYERS
-    return f"""units si
-atom_style atomic
-atom_modify map array
-boundary p p s
-newton on
-lattice sc {SPACING}
-region box block 0 {LATERAL} 0 {LATERAL} -1 {TARGET_LAYERS + FLYER_LAYERS + 1} units lattice
-create_box 2 box
-region target block INF INF INF INF -0.5 {top - 0.5} units lattice
-region flyer block INF INF INF INF {top - 0.5} {top + FLYER_LAYERS - 0.5} units lattice
-create_atoms 1 region target
-create_atoms 2 region flyer
-mass * {RHO0 * SPACING**3}
-group flyer type 2
-velocity flyer set 0 0 {-V} units box
-pair_style sph/impact
+    return planar_column(SPACING, TARGET_LAYERS, FLYER_LAYERS, V, RHO0, LATERAL) + f"""pair_style sph/impact
 pair_coeff * * materials.sphimpact {material} {material}
 fix sph all sph/impact h0 {1.2 * SPACING}
 neighbor {0.2 * SPACING} bin
