@@ -33,18 +33,20 @@ resolution study of that case found otherwise: a relative bias says nothing abou
 
 **Read-out time** (the time study, one folder per case under --time DIR with the answers of one
 run of the case at several times, any <name>.json from `analysis all --time T --json`, and the
-read-out rule's judgment at its last time, readout.json). With q_early that run's answer at the
-preset's read-out time and q_late its answer at its last time t_end, f is carried to t_end. How
-the spacing and edge corrections carry is not measured (the spacing study ran to the preset's
-time): the run's growth may scale them, f r with r = q_late / q_early, or add to them,
-f + q_late - q_early. f_t is the middle of the two, and U_t has three parts: half their
-difference, the relative U / f of the preset's time (times f_t), and the run's own movement, its
-change over the read-out window (the rule's largest |q(t) - q(t_end)| from readout.json for the
-quantities it judges, else over the answers files inside the window) relative to q_late. An
-answer that is 0 at the preset's time and not at t_end (a hole that opens later, rear ejecta that
-come off later), or whose estimate at the preset's time is 0 (a hole that the spacing study
-closes), takes f_t = max(f + q_late - q_early, 0) with the preset's U as it is and the change
-unscaled. The answer is converged in time when that change is within the rule's tolerance (or its
+read-out rule's judgment at its last time, readout.json). With q_late that run's answer at its
+last time t_end (on the study's plate), f is carried to t_end: the answer there is q_late with
+the spacing correction the preset needed at its own time, which is not measured at t_end (the
+spacing study ran to the preset's time). It may scale with the answer, q_late f / q = f r with
+r = q_late / q, or stay as it was, q_late + f - q. f_t is the middle of the two, and U_t has
+three parts: half their difference, the relative U / f of the preset's time (times f_t), and the
+run's own movement, its change over the read-out window (the rule's largest |q(t) - q(t_end)|
+from readout.json for the quantities it judges, else over the answers files inside the window)
+relative to q_late. The growth is taken from the preset's value q, not from the run's own value
+at the preset's time q_early (reported beside it): where the preset's plate and the study's
+disagree at the preset's time, the study's plate decides. An answer that is 0 at the preset's
+time and not at t_end (a hole that opens later, rear ejecta that come off later), or whose
+estimate at the preset's time is 0 (a hole that the spacing study closes), takes
+f_t = max(q_late + f - q, 0) with the preset's U as it is and the change unscaled. The answer is converged in time when that change is within the rule's tolerance (or its
 floor).
 
 Without a time study the answers are those at the preset's read-out time; where the case has a
@@ -93,7 +95,7 @@ class AnswerUncertainty:
     time_converged: bool | None = None
     # the time study (None without one): f and U above are then carried to time_late_us
     time_late_us: float | None = None    # the time study's last time t_end
-    time_factor: float | None = None     # r = q_late / q_early (None: q_early or f is 0)
+    time_factor: float | None = None     # r = q_late / q (None: q or f is 0)
     time_early: float | None = None      # q_early: the time study's value at the preset's time
     time_late: float | None = None       # q_late: its value at t_end
     time_change: float | None = None     # its change over the read-out window at t_end
@@ -237,19 +239,22 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
     result.time_change, result.trend_per_us = change, trend
     result.time_converged = converged is True
     result.estimate_at_preset_time = result.estimate
-    f, big_u = result.estimate, result.uncertainty or 0.0
+    f, big_u, q = result.estimate, result.uncertainty or 0.0, result.preset
     parts = []
-    if q_early and f:
-        # how the spacing and edge corrections carry to t_end is not measured: the run's growth
-        # scales them (f r) or adds to them (f + q_late - q_early); the answer lies between
-        r = q_late / q_early
-        scaled, shifted = r * f, f + (q_late - q_early)
+    if q and f:
+        # the late answer is the run's on the study's plate, q_late; the spacing correction the
+        # preset needed at its time (f against q) is not measured at t_end: it may scale with
+        # the answer (q_late f / q) or stay as it was (q_late + f - q); the answer lies between.
+        # Measured from q, not q_early: where the preset's plate and the study's disagree at
+        # the preset's time (v10_t4's rear ejecta, 2.3 against 0.24 mg), the study's plate wins
+        r = q_late / q
+        scaled, shifted = r * f, f + (q_late - q)
         f_t = 0.5 * (scaled + shifted)
         parts = [big_u / f * f_t, 0.5 * abs(scaled - shifted)]
     else:
         # nothing at the preset's time to scale: shifted only, the preset's U kept as it is (a
         # hole that the spacing study closes keeps that study's spread)
-        r, f_t = None, max(q_late + (f or 0.0) - (q_early or 0.0), 0.0)
+        r, f_t = None, max(q_late + (f or 0.0) - (q or 0.0), 0.0)
         parts = [big_u]
         if not big_u:
             result.spacing_method = "none"

@@ -204,14 +204,15 @@ def test_time_study_carries_the_estimate_to_its_last_time(studies):
     row = got["cases"]["v3_t1"]
     assert got["studied_time"] == ["v3_t1"] and row["time_late_us"] == 12.0
     a = row["answers"]["crater_diameter_mm"]
-    r, f = 4.0 / 3.4, at_preset["estimate"]
-    assert a["time_factor"] == pytest.approx(r)
+    # the growth from the preset's 3.5 mm (not the run's own 3.4 mm at 4 us) to the run's 4.0
+    r, f = 4.0 / 3.5, at_preset["estimate"]
+    assert a["time_factor"] == pytest.approx(r) and a["time_early"] == 3.4
     assert a["estimate_at_preset_time"] == pytest.approx(f)
-    # between the scaled (r f) and the shifted (f + 0.6 mm) carry
-    f_t = 0.5 * (r * f + f + 0.6)
+    # between the scaled (r f) and the shifted (f + 0.5 mm) carry
+    f_t = 0.5 * (r * f + f + 0.5)
     assert a["estimate"] == pytest.approx(f_t)
     expected = math.sqrt((at_preset["uncertainty"] / f * f_t) ** 2
-                         + (0.5 * abs(r * f - f - 0.6)) ** 2 + (0.15 * f_t / 4.0) ** 2)
+                         + (0.5 * abs(r * f - f - 0.5)) ** 2 + (0.15 * f_t / 4.0) ** 2)
     assert a["uncertainty"] == pytest.approx(expected)
     assert a["time_change"] == 0.15 and a["trend_per_us"] == 0.05
     assert a["time_converged"] is False          # 0.15 > 2 % of 4.0
@@ -221,7 +222,27 @@ def test_time_study_carries_the_estimate_to_its_last_time(studies):
     assert scar["time_converged"] is True        # 0.01 <= 2 % of 1.21
     assert scar["trend_per_us"] == pytest.approx(0.01 / 3.0)
     f = scar["estimate_at_preset_time"]
-    assert scar["estimate"] == pytest.approx(0.5 * (f * 1.21 + f + 0.21))
+    assert scar["estimate"] == pytest.approx(0.5 * (f * 1.21 / 0.8 + f + 0.41))
+
+
+def test_the_carry_is_based_on_the_study_plate_not_on_its_early_value(studies):
+    """Where the preset's plate and the study's disagree at the preset's time (v10_t4: rear
+    ejecta 2.3 mg on the 8 mm plate, 0.24 on the 20 mm one, 46.5 at 12 us), the carried answer is
+    the study's plate's late value with the preset's spacing correction, not the preset's value
+    times the study plate's growth (x 198: 400 mg)."""
+    case = preset_file(studies, "v3_t1", 1.0, {"rear_ejecta_mass_mg": 2.3})
+    a = json.loads(case.read_text())
+    a["time_us"] = 4.0
+    case.write_text(json.dumps(a))
+    f = run(studies, [case])["cases"]["v3_t1"]["answers"]["rear_ejecta_mass_mg"]["estimate"]
+    root = time_study(studies, "v3_t1", 1.0, {4.0: {"rear_ejecta_mass_mg": 0.235},
+                                              9.0: {"rear_ejecta_mass_mg": 40.0},
+                                              12.0: {"rear_ejecta_mass_mg": 46.5}})
+    rear = uncertainty([case], studies / "resolution", studies / "plate",
+                       studies / "reference.json", time_root=root)["cases"]["v3_t1"]["answers"][
+        "rear_ejecta_mass_mg"]
+    assert rear["estimate"] == pytest.approx(0.5 * (46.5 * f / 2.3 + 46.5 + f - 2.3))
+    assert 40.0 < rear["estimate"] < 50.0
 
 
 def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
