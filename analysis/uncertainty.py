@@ -46,8 +46,8 @@ at the preset's time q_early (reported beside it): where the preset's plate and 
 disagree at the preset's time, the study's plate decides. An answer that is 0 at the preset's
 time and not at t_end (a hole that opens later, rear ejecta that come off later), or whose
 estimate at the preset's time is 0 (a hole that the spacing study closes), takes
-f_t = max(q_late + f - q, 0) with the preset's U as it is and the change unscaled. The answer is converged in time when that change is within the rule's tolerance (or its
-floor).
+f_t = max(q_late + f - q, 0) with the preset's U as it is and the change unscaled. The answer
+is converged in time when that change is within the rule's tolerance (or its floor).
 
 Without a time study the answers are those at the preset's read-out time; where the case has a
 read-out judgment (the --json output of analysis readout, readout.json beside answers.json, or
