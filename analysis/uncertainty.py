@@ -423,8 +423,9 @@ def markdown(result: dict) -> str:
     if result.get("studied_time"):
         lines.append("")
         lines.append("@T: carried to T us by the case's own time study on the study's plate "
-                     f"({', '.join(result['studied_time'])}): f between f q(T) / q(preset time) "
-                     "and f + q(T) - q(preset time) of that run, U with half their difference "
-                     "and the run's change over the read-out window; * then means still moving "
-                     "at T (not converged by the read-out rule).")
+                     f"({', '.join(result['studied_time'])}): with q(T) that run's value at T, f "
+                     "between f q(T) / q and q(T) + f - q (the spacing correction of the preset's "
+                     "time as a factor or as an offset), U with half their difference and the "
+                     "run's change over the read-out window; * then means still moving at T (not "
+                     "converged by the read-out rule).")
     return "\n".join(lines) + "\n"
