@@ -680,9 +680,11 @@ def _display(path) -> str:
         return str(path)
 
 
-def _late_section(late: list[Case], early: list[Case], late_dir, thickest: float) -> str:
+def _late_section(late: list[Case], early_rows: dict[str, list[dict]], late_dir,
+                  thickest: float) -> str:
     """Section 7: the ballistic limit, crater depth and hole read at the read-out time study's
-    last time, with their own list of disagreements."""
+    last time, beside the preset matrix's rows of sections 1, 2 and 4 (early_rows: "ballistic",
+    "depth", "hole"), with their own list of disagreements."""
     text = []
     w = text.append
     dx = sorted({f"{c.get('dx_mm'):g}" for c in late if c.get("dx_mm") is not None})
@@ -692,13 +694,12 @@ def _late_section(late: list[Case], early: list[Case], late_dir, thickest: float
       "time, says on which plate and to which cap they were run), each read at the last time "
       "it was run to. The last column is the same comparison in sections 1-4, at the preset's "
       "time.\n")
-    b_rows = late_rows(ballistic_rows(late), late, ballistic_rows(early), "ours")
+    b_rows = late_rows(ballistic_rows(late), late, early_rows["ballistic"], "ours")
     w(_table([{k: v for k, v in row.items() if k != "P_inf (mm)"} for row in b_rows]))
-    d_rows = late_rows(depth_rows(late, thickest), late, depth_rows(early, thickest),
-                       "depth (mm)")
+    d_rows = late_rows(depth_rows(late, thickest), late, early_rows["depth"], "depth (mm)")
     w(f"\nCrater depth on the {thickest:g} mm plate:\n")
     w(_table(d_rows) if d_rows else f"(no {thickest:g} mm case in the time study)\n")
-    h_rows = late_rows(hole_rows(late), late, hole_rows(early), "D_h (mm)")
+    h_rows = late_rows(hole_rows(late), late, early_rows["hole"], "D_h (mm)")
     w("\nHole diameter:\n")
     w(_table(h_rows))
     beyond, within = _disagreements({"ballistic limit (late)": b_rows,
@@ -876,7 +877,8 @@ def write_report(matrix_dir: str | Path, out: str | Path = "doc/validation.md",
     w(f"![Hugoniots]({rel(plots['hugoniot'])})\n")
 
     if late:
-        w(_late_section(late, cases, late_dir, thickest))
+        w(_late_section(late, {"ballistic": b_rows, "depth": d_rows, "hole": h_rows},
+                        late_dir, thickest))
 
     w("\n## Disagreements\n")
     sections = {"ballistic limit": b_rows + l_rows, "crater depth": d_rows,
