@@ -13,10 +13,10 @@ reaches the yield stress Y, at a longitudinal stress
 (e.g. Meyers, Dynamic Behavior of Materials, 1994, section 7.2; shared/reference/VALIDATION.md
 expects 0.6-0.7 GPa for 6061-T6). Y is the Johnson-Cook A of the material (no plastic strain
 yet, room temperature), K = rho0 C^2 = C1 of the polynomial EOS (its bulk modulus at mu = 0),
-G the shear modulus: all from analysis/references (shock.hugoniot_elastic_limit, poisson_ratio, and the
-constants of materials.A6061_T6), not from the code under test. Between the two fronts the
-SPH column must show it where the precursor makes the target yield (the onset of plastic
-strain, 25 mm into the target at 4 us): -sigma_zz within 5 % of sigma_HEL (Johnson-Cook's rate
+G the shear modulus: all from analysis/references (shock.hugoniot_elastic_limit,
+poisson_ratio, and the constants of materials.A6061_T6), not from the code under test. Where
+the precursor makes the SPH target yield (the onset of plastic strain, 25 mm into the target
+at 4 us) the column must show: -sigma_zz within 5 % of sigma_HEL (Johnson-Cook's rate
 term, C ln(eps_dot), raises the yield stress by up to 3 % at the front's strain rates), the von
 Mises stress at the yield stress A within 5 %, the particle velocity within 5 % of the acoustic
 sigma_HEL / (rho0 c_L); and the plastic wave well behind. (The precursor's front is a ramp of
