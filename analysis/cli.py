@@ -306,10 +306,12 @@ def _print(args, result: dict) -> None:
 
 
 def _crater(args) -> dict:
-    from analysis.crater import measure_crater, plot_crater
+    from analysis.crater import measure_crater, plot_crater, ridge_warning
     case = _load(args)
     opts = _pipeline_options(args).crater
     result = measure_crater(case, **opts)
+    if warning := ridge_warning(case, result):
+        case.warnings.append(warning)
     summary = {"case": case.name, **result.summary()}
     if not args.no_plot:
         summary["plot"] = str(plot_crater(case, result, Path(args.out) / f"{case.name}_crater.png",

@@ -33,6 +33,15 @@ with ridge height h_ridge = z_top(r_ridge ring) - z_front and profile depth
 d_p = z_front - z_top(r_{k_b}) (infinite through a hole). A crater is found when d_p >= dx/2;
 otherwise D is NaN. d_p only decides that; the crater depth is the one below.
 
+Second ridge (`second_ridge`, reported as `crater_ridge_ambiguous` and
+`crater_second_ridge_diameter_mm`): the highest ring m beyond the bottom, outside the ridge's own
+rings, that is a local maximum of z_top (not below either defined neighbour), stands at least
+dx/2 above z_front, and is separated from the ridge by a ring at least dx/2 below z_top(r_m); its
+radius is refined as the ridge's. When there is one, the crater has two ridges (late in a thick
+plate, crater-wall material can rise inside the lip), D is that of the higher one and 2 r_m that
+of the other: the ridge-to-ridge diameter is then ambiguous, and the cross-sections may take
+either ridge.
+
 Cross-sections (like the study's Fig. 5): the particles of T in the slab |y - y_c| < s
 (s = dx by default) give z_top over |x - x_c| separately for x >= x_c and x <= x_c (bins of
 width w centred at k w, highest particle per bin); each half's ridge is found as above and
@@ -180,6 +189,13 @@ class CraterResult:
     section_y: tuple[Profile, Profile] = field(repr=False)
     material: str = "plate"
     r_max: float = math.nan
+    second: Ridge = field(default_factory=lambda: Ridge(False))   # second_ridge() of z_top
+
+    @property
+    def ridge_ambiguous(self) -> bool:
+        """A second, distinct ridge stands above the original surface: the ridge-to-ridge
+        diameter depends on which of the two is higher (module docstring, "Second ridge")."""
+        return bool(self.found and self.second.found)
 
     @property
     def ridge_at_limit(self) -> bool:
@@ -196,6 +212,9 @@ class CraterResult:
                 "crater_depth_status": self.depth_status,
                 "ridge_height_mm": self.ridge_height * mm,
                 "ridge_at_search_limit": self.ridge_at_limit,
+                "crater_ridge_ambiguous": self.ridge_ambiguous,
+                "crater_second_ridge_diameter_mm":
+                    _defined(2 * self.second.radius * mm) if self.ridge_ambiguous else None,
                 "perforated": self.perforated,
                 "hole_diameter_mm": self.hole_diameter * mm,
                 "rear_crater_diameter_mm": _defined(self.rear_crater_diameter * mm),
@@ -279,21 +298,59 @@ def find_ridge(profile: Profile, dx: float) -> Ridge:
         return Ridge(False, bottom_radius=float(profile.r[kb]), bottom=float(z[kb]))
     top = float(beyond.max())
     k = kb + 1 + int(np.argmax(beyond))
-    tol = 1e-6 * dx
+    return Ridge(True, _ridge_radius(profile, z, k, _plateau_end(z, k, dx)), top,
+                 float(profile.r[kb]), float(z[kb]))
+
+
+def _plateau_end(z: np.ndarray, k: int, dx: float) -> int:
+    """Last ring of the run of rings from k on that share z[k] (within 1e-6 dx)."""
     end = k
-    while end + 1 < len(z) and z[end + 1] >= top - tol:
+    while end + 1 < len(z) and z[end + 1] >= z[k] - 1e-6 * dx:
         end += 1
-    width = profile.r[1] - profile.r[0]
+    return end
+
+
+def _ridge_radius(profile: Profile, z: np.ndarray, k: int, end: int) -> float:
+    """r_ridge of the maximum at rings k..end: their mean radius, or for one ring the vertex of
+    the parabola through it and its neighbours, clipped to r_k +- w/2 (module docstring)."""
     if end > k:
-        radius = float(profile.r[k:end + 1].mean())
-    else:
-        radius = float(profile.r[k])
-        if 0 < k < len(z) - 1 and np.isfinite(z[k - 1]) and np.isfinite(z[k + 1]):
-            curvature = z[k - 1] - 2 * z[k] + z[k + 1]
-            if curvature < 0:
-                shift = (z[k - 1] - z[k + 1]) / (2 * curvature)
-                radius += width * float(np.clip(shift, -0.5, 0.5))
-    return Ridge(True, radius, top, float(profile.r[kb]), float(z[kb]))
+        return float(profile.r[k:end + 1].mean())
+    radius = float(profile.r[k])
+    if 0 < k < len(z) - 1 and np.isfinite(z[k - 1]) and np.isfinite(z[k + 1]):
+        curvature = z[k - 1] - 2 * z[k] + z[k + 1]
+        if curvature < 0:
+            shift = (z[k - 1] - z[k + 1]) / (2 * curvature)
+            radius += (profile.r[1] - profile.r[0]) * float(np.clip(shift, -0.5, 0.5))
+    return radius
+
+
+def second_ridge(profile: Profile, ridge: Ridge, z_front: float, dx: float) -> Ridge:
+    """The highest other ridge of a profile beyond the crater bottom (module docstring, "Second
+    ridge"): a local maximum of z outside the ridge's own rings, at least dx/2 above z_front, with
+    a valley at least dx/2 below it between it and the ridge. Ridge(False) when there is none."""
+    if not ridge.found:
+        return Ridge(False)
+    z = np.where(np.isnan(profile.z), -np.inf, profile.z)
+    width = profile.r[1] - profile.r[0]
+    kb = int(round(ridge.bottom_radius / width))
+    k = int(np.argmax(np.where(np.arange(len(z)) > kb, z, -np.inf)))
+    main = range(k, _plateau_end(z, k, dx) + 1)
+    best, best_z = -1, -np.inf
+    for m in range(kb + 1, len(z)):
+        if m in main or not np.isfinite(z[m]) or z[m] < z_front + 0.5 * dx or z[m] <= best_z:
+            continue
+        left = z[m - 1] if m > 0 else -np.inf
+        right = z[m + 1] if m + 1 < len(z) else -np.inf
+        if z[m] < left or z[m] < right:
+            continue
+        lo, hi = (m + 1, main.start) if m < main.start else (main.stop, m)
+        if hi <= lo or z[lo:hi].min() > z[m] - 0.5 * dx:
+            continue
+        best, best_z = m, float(z[m])
+    if best < 0:
+        return Ridge(False)
+    return Ridge(True, _ridge_radius(profile, z, best, _plateau_end(z, best, dx)), best_z,
+                 ridge.bottom_radius, ridge.bottom)
 
 
 def crater_floor(floor: Profile, min_cells: int = FLOOR_MIN_CELLS,
@@ -381,6 +438,7 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     front = radial_profile(x, y, z, g.axis, w, r_max, sectors, upper=True)
     rear = radial_profile(x, y, z, g.axis, w, r_max, sectors, upper=False)
     ridge = find_ridge(front, dx)
+    second = second_ridge(front, ridge, g.z_front, dx)
     profile_depth = g.z_front - ridge.bottom if ridge.found else math.nan
     found = ridge.found and profile_depth >= 0.5 * dx
     diameter = 2 * ridge.radius if found else math.nan
@@ -426,7 +484,19 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
         hole_diameter=hole, bulge_height=float(bulge_height), bulge_radius=bulge_radius,
         bulge_diameter=bulge_diameter, rear_body=rear_body, rear_ridge=lip,
         rear_lip_height=lip_height, rear_crater_diameter=rear_diameter,
-        section_x=sections[0], section_y=sections[1], material=material, r_max=float(r_max))
+        section_x=sections[0], section_y=sections[1], material=material, r_max=float(r_max),
+        second=second)
+
+
+def ridge_warning(case: Case, result: CraterResult) -> str | None:
+    """The warning for a crater with two ridges (CraterResult.ridge_ambiguous), else None."""
+    if not result.ridge_ambiguous:
+        return None
+    mm = 1e3
+    return (f"{case.dump}: the front crater has two ridges: ridge to ridge {result.diameter * mm:.3g} "
+            f"mm at the higher one, {2 * result.second.radius * mm:.3g} mm at the other "
+            f"(crater_second_ridge_diameter_mm; x-z section {result.diameter_x * mm:.3g} mm): the "
+            "crater diameter depends on which ridge is taken")
 
 
 def plot_crater(case: Case, result: CraterResult, path: str | Path, slab: float | None = None) -> Path:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from analysis.case import AnalysisError, Case, symmetry_of
 from analysis.cloud import debris_cloud, plot_cloud
-from analysis.crater import measure_crater, plot_crater
+from analysis.crater import measure_crater, plot_crater, ridge_warning
 from analysis.ejecta import cross_check, ejecta_masses
 from analysis.witness import SIDES, plot_scar_map, witness_plate, write_fragments_csv
 
@@ -67,6 +67,8 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
     summary = case_header(case)
     crater = measure_crater(case, **options.crater)
     summary.update(crater.summary())
+    if warning := ridge_warning(case, crater):
+        case.warnings.append(warning)
     masses = ejecta_masses(case, options.fast_speed)
     summary.update(masses.summary())
     if options.check:

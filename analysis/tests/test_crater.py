@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from analysis.case import load_case
-from analysis.crater import Profile, find_ridge, measure_crater, plot_crater
-from synth_dumps import DX, crater_plate, first_frame, join, lattice_plate, particles, write_dump
+from analysis.crater import Profile, find_ridge, measure_crater, plot_crater, second_ridge
+from synth_dumps import (DX, crater_plate, first_frame, join, lattice_plate, particles, rim_layers,
+                         write_dump)
 
 
 def _case(tmp_path, last, name="dump.crater"):
@@ -114,6 +115,42 @@ def test_find_ridge_rules():
     z = np.array([np.nan, np.nan, -2, 0, 3, 3, 0, 0])
     ridge = find_ridge(Profile(r, z, np.ones(8)), 1.0)
     assert ridge.radius == pytest.approx(4.5) and ridge.bottom == -np.inf
+
+
+def test_a_second_ridge_inside_the_lip_is_flagged_with_its_diameter(tmp_path):
+    # one rim: not ambiguous
+    single = measure_crater(_case(tmp_path, crater_plate(1.4e-3), "dump.single"))
+    assert single.found and not single.ridge_ambiguous
+    assert single.summary()["crater_ridge_ambiguous"] is False
+    assert single.summary()["crater_second_ridge_diameter_mm"] is None
+    # a higher inner ridge (0.8 mm at r = 0.5 mm) inside the lip (0.5 mm at r = 1.4 mm): the
+    # ridge-to-ridge diameter is the inner one's, and the lip's is reported beside it
+    inner = particles(*rim_layers(0.5e-3, 0.8e-3, 0.3e-3, -DX, +1))
+    result = measure_crater(_case(tmp_path, join(crater_plate(1.4e-3), inner), "dump.two"))
+    assert result.found and result.ridge_ambiguous
+    assert abs(result.diameter - 1.0e-3) <= DX
+    summary = result.summary()
+    assert summary["crater_ridge_ambiguous"] is True
+    assert abs(summary["crater_second_ridge_diameter_mm"] - 2.8) <= DX * 1e3
+
+
+def test_second_ridge_rules():
+    r = np.arange(10) * 1.0
+    dx, z_front = 1.0, 0.0
+
+    def second(z):
+        profile = Profile(r, np.array(z, float), np.ones(10))
+        return second_ridge(profile, find_ridge(profile, dx), z_front, dx)
+    # a distinct lower ridge outside the main one: found, its radius refined like the ridge's
+    found = second([-5, -3, 4, 1, -1, 2, 0.5, 0, 0, 0])
+    assert found.found and found.radius == pytest.approx(5 + (-1 - 0.5) / (2 * (-1 - 4 + 0.5)))
+    assert found.height == 2
+    # a bump less than dx/2 above the original surface is not a ridge
+    assert not second([-5, -3, 4, 1, -1, 0.4, 0, 0, 0, 0]).found
+    # a shoulder on the ridge's flank (no valley dx/2 below it) is not a second ridge
+    assert not second([-5, -3, 4, 2.0, 1.7, 1.8, 0, 0, 0, 0]).found
+    # the ridge's own plateau is not a second ridge
+    assert not second([-5, -3, 4, 4, 1, 0, 0, 0, 0, 0]).found
 
 
 def test_crater_plot_is_written(tmp_path):
