@@ -228,6 +228,7 @@ def test_quarter_and_half_models_are_the_full_model_on_their_lattice(tmp_path):
     (dict(symmetry="half", y0=0.1), "symmetry half needs the impact point in the plane y = 0: y0 0.1 mm"),
     (dict(symmetry="eighth"), "symmetry eighth is not none, half or quarter"),
     (dict(symmetry="quarter", xshift=0), "particle(s) lie exactly on the plane and would coincide"),
+    (dict(balance="rcb"), "balance rcb is not shift or none"),
 ])
 def test_bad_symmetric_decks(tmp_path, variables, message):
     rc, output = deck_error(tmp_path, dict(TINY, **variables))

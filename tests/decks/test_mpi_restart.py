@@ -1,7 +1,10 @@
-"""The same short impact on 1, 2 and 4 MPI ranks agrees (positions to 1e-9 relative), and a run
-continued from write_restart / read_restart is the run continued in the same process.
+"""The same short impact on 1, 2 and 4 MPI ranks agrees (positions to 1e-9 relative), also when
+fix balance moves the ranks' cuts during the run, and a run continued from write_restart /
+read_restart is the run continued in the same process.
 # ctest: mpi
 """
+import re
+
 import numpy as np
 
 from analysis.dumpio import read_last_frame
@@ -57,6 +60,22 @@ def test_same_answer_on_1_2_and_4_ranks(tmp_path):
         assert relative_difference(frames[n], reference) < 1e-9, f"{n} ranks"
         assert relative_difference(frames[n], reference, ("vx", "vy", "vz")) < 1e-6, f"{n} ranks"
         assert np.array_equal(frames[n]["f_damage[2]"], reference["f_damage[2]"]), f"{n} ranks"
+
+
+def test_rebalanced_ranks_give_the_one_rank_answer(tmp_path):
+    # thresh 1.0: the cuts move at every check (every 20 steps), not only when uneven; the deck
+    # examples/impact/in.impact uses the same fix with thresh 1.1
+    balanced = with_initial_dump(DECK).replace(
+        "run ${steps}", "fix bal all balance 20 1.0 shift xyz 10 1.0\nrun ${steps}") + FINAL + \
+        'print "balance: iterations $(f_bal[2]:%.0f) imbalance before $(f_bal[3]:%.4f) after $(f_bal:%.4f)"\n'
+    result = run_ok(balanced, tmp_path / "balanced", nprocs=2, variables=SMALL)
+    iterations = re.search(r"balance: iterations (\d+) imbalance before ([0-9.]+)", result.output)
+    assert iterations and int(iterations.group(1)) > 0, result.output[-2000:]
+    run_ok(with_initial_dump(DECK) + FINAL, tmp_path / "np1", variables=SMALL)
+    reference, frame = by_initial_site(tmp_path / "np1"), by_initial_site(tmp_path / "balanced")
+    assert relative_difference(frame, reference) < 1e-9
+    assert relative_difference(frame, reference, ("vx", "vy", "vz")) < 1e-6
+    assert np.array_equal(frame["f_damage[2]"], reference["f_damage[2]"])
 
 
 def test_restart_continues_the_run(tmp_path):
