@@ -100,6 +100,8 @@ class AnswerUncertainty:
     time_late: float | None = None       # q_late: its value at t_end
     time_change: float | None = None     # its change over the read-out window at t_end
     estimate_at_preset_time: float | None = None   # f before the time factor
+    # the crater at t_end has a second ridge (analysis crater): that ridge's diameter, else None
+    time_second_ridge: float | None = None
 
 
 def load_case_answers(path: str | Path) -> tuple[dict, dict | None]:
@@ -236,6 +238,8 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
         return
     change, trend, converged = time_judgment(study, name)
     result.time_late_us, result.time_early, result.time_late = t_end, q_early, q_late
+    if name == "crater_diameter_mm" and late.get("crater_ridge_ambiguous"):
+        result.time_second_ridge = late.get("crater_second_ridge_diameter_mm")
     result.time_change, result.trend_per_us = change, trend
     result.time_converged = converged is True
     result.estimate_at_preset_time = result.estimate
@@ -395,6 +399,8 @@ def _cell(a: dict) -> str:
     mark = {"studied": "", "transferred": "t", "none": "q"}[a["spacing_method"]]
     if a["time_late_us"] is not None:
         mark += f" @{a['time_late_us']:.3g}"
+    if a.get("time_second_ridge") is not None:
+        mark += f" (2 ridges: {a['time_second_ridge']:.3g})"
     moving = ""
     if a["time_converged"] is False:
         trend = a["trend_per_us"]
@@ -428,4 +434,10 @@ def markdown(result: dict) -> str:
                      "time as a factor or as an offset), U with half their difference and the "
                      "run's change over the read-out window; * then means still moving at T (not "
                      "converged by the read-out rule).")
+    if any(row["answers"]["crater_diameter_mm"].get("time_second_ridge") is not None
+           for row in result["cases"].values()):
+        lines.append("")
+        lines.append("(2 ridges: D): the crater at T has a second ridge (analysis crater, "
+                     "crater_ridge_ambiguous): its value is the higher ridge's diameter, D the "
+                     "other's, and which one is the crater's rim the profile cannot settle.")
     return "\n".join(lines) + "\n"

@@ -305,3 +305,27 @@ def test_an_answer_the_spacing_study_sets_to_zero_keeps_its_spread_in_time(studi
     assert hole["estimate"] == 0.0 and hole["time_factor"] is None
     assert hole["uncertainty"] == pytest.approx(math.hypot(at_preset["uncertainty"], 0.1))
     assert hole["spacing_method"] == "studied"
+
+
+def test_a_late_crater_with_two_ridges_is_marked_with_the_other_ridge(studies, capsys):
+    case = preset_file(studies, "v3_t2", 2.0, {"crater_diameter_mm": 4.0,
+                                               "hole_diameter_mm": None}, perforated=False)
+    a = json.loads(case.read_text())
+    a["time_us"] = 4.0
+    case.write_text(json.dumps(a))
+    root = time_study(studies, "v3_t2", 2.0, {
+        4.0: {"crater_diameter_mm": 4.0, "hole_diameter_mm": 0.0},
+        9.0: {"crater_diameter_mm": 4.1, "hole_diameter_mm": 0.0},
+        12.0: {"crater_diameter_mm": 1.5, "hole_diameter_mm": 0.0, "crater_ridge_ambiguous": True,
+               "crater_second_ridge_diameter_mm": 4.1}})
+    got = uncertainty([case], studies / "resolution", studies / "plate",
+                      studies / "reference.json", time_root=root)
+    assert got["cases"]["v3_t2"]["answers"]["crater_diameter_mm"]["time_second_ridge"] == 4.1
+    assert got["cases"]["v3_t2"]["answers"]["hole_diameter_mm"]["time_second_ridge"] is None
+    assert main(["uncertainty", str(case), "--resolution", str(studies / "resolution"),
+                 "--plate", str(studies / "plate"), "--reference",
+                 str(studies / "reference.json"), "--time", str(root)]) == 0
+    out = capsys.readouterr().out
+    row = next(line for line in out.splitlines() if line.startswith("| v3_t2"))
+    assert "@12 (2 ridges: 4.1)" in row.split("|")[3]
+    assert "(2 ridges: D): the crater at T has a second ridge" in out
