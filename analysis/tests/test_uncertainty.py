@@ -56,6 +56,15 @@ def preset_file(root, case, thickness, values, perforated=True, readout=None):
     return path
 
 
+def preset_at_4us(root, case, thickness, values, perforated=True):
+    """preset_file read at the preset's 4 us (what a time study is carried from)."""
+    path = preset_file(root, case, thickness, values, perforated)
+    a = json.loads(path.read_text())
+    a["time_us"] = 4.0
+    path.write_text(json.dumps(a))
+    return path
+
+
 def run(root, cases):
     return uncertainty(cases, root / "resolution", root / "plate", root / "reference.json")
 
@@ -230,10 +239,7 @@ def test_the_carry_is_based_on_the_study_plate_not_on_its_early_value(studies):
     ejecta 2.3 mg on the 8 mm plate, 0.24 on the 20 mm one, 46.5 at 12 us), the carried answer is
     the study's plate's late value with the preset's spacing correction, not the preset's value
     times the study plate's growth (x 198: 400 mg)."""
-    case = preset_file(studies, "v3_t1", 1.0, {"rear_ejecta_mass_mg": 2.3})
-    a = json.loads(case.read_text())
-    a["time_us"] = 4.0
-    case.write_text(json.dumps(a))
+    case = preset_at_4us(studies, "v3_t1", 1.0, {"rear_ejecta_mass_mg": 2.3})
     f = run(studies, [case])["cases"]["v3_t1"]["answers"]["rear_ejecta_mass_mg"]["estimate"]
     root = time_study(studies, "v3_t1", 1.0, {4.0: {"rear_ejecta_mass_mg": 0.235},
                                               9.0: {"rear_ejecta_mass_mg": 40.0},
@@ -246,11 +252,8 @@ def test_the_carry_is_based_on_the_study_plate_not_on_its_early_value(studies):
 
 
 def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
-    case = preset_file(studies, "v3_t2", 2.0, {"crater_diameter_mm": 3.0,
+    case = preset_at_4us(studies, "v3_t2", 2.0, {"crater_diameter_mm": 3.0,
                                                "hole_diameter_mm": None}, perforated=False)
-    a = json.loads(case.read_text())
-    a["time_us"] = 4.0
-    case.write_text(json.dumps(a))
     root = time_study(studies, "v3_t2", 2.0, {
         4.0: {"crater_diameter_mm": 3.0, "hole_diameter_mm": 0.0},
         9.0: {"crater_diameter_mm": 3.0, "hole_diameter_mm": 1.0},
@@ -272,10 +275,7 @@ def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
 
 
 def test_time_study_without_the_preset_time_is_refused(studies):
-    case = preset_file(studies, "v3_t1", 1.0, {"crater_diameter_mm": 3.5})
-    a = json.loads(case.read_text())
-    a["time_us"] = 4.0
-    case.write_text(json.dumps(a))
+    case = preset_at_4us(studies, "v3_t1", 1.0, {"crater_diameter_mm": 3.5})
     root = time_study(studies, "v3_t1", 1.0, {6.0: {"crater_diameter_mm": 3.4},
                                               12.0: {"crater_diameter_mm": 4.0}})
     with pytest.raises(AnalysisError, match="no answers at the preset's read-out time 4 us"):
@@ -289,10 +289,7 @@ def test_an_answer_the_spacing_study_sets_to_zero_keeps_its_spread_in_time(studi
         a = json.loads(path.read_text())
         a["hole_diameter_mm"] = hole
         path.write_text(json.dumps(a))
-    case = preset_file(studies, "v7_t1", 1.0, {"hole_diameter_mm": 1.0})
-    a = json.loads(case.read_text())
-    a["time_us"] = 4.0
-    case.write_text(json.dumps(a))
+    case = preset_at_4us(studies, "v7_t1", 1.0, {"hole_diameter_mm": 1.0})
     at_preset = run(studies, [case])["cases"]["v7_t1"]["answers"]["hole_diameter_mm"]
     assert at_preset["estimate"] == 0.0 and at_preset["uncertainty"] > 0.5
     root = time_study(studies, "v7_t1", 1.0, {
@@ -308,11 +305,8 @@ def test_an_answer_the_spacing_study_sets_to_zero_keeps_its_spread_in_time(studi
 
 
 def test_a_late_crater_with_two_ridges_is_marked_with_the_other_ridge(studies, capsys):
-    case = preset_file(studies, "v3_t2", 2.0, {"crater_diameter_mm": 4.0,
+    case = preset_at_4us(studies, "v3_t2", 2.0, {"crater_diameter_mm": 4.0,
                                                "hole_diameter_mm": None}, perforated=False)
-    a = json.loads(case.read_text())
-    a["time_us"] = 4.0
-    case.write_text(json.dumps(a))
     root = time_study(studies, "v3_t2", 2.0, {
         4.0: {"crater_diameter_mm": 4.0, "hole_diameter_mm": 0.0},
         9.0: {"crater_diameter_mm": 4.1, "hole_diameter_mm": 0.0},
