@@ -253,7 +253,7 @@ def test_the_carry_is_based_on_the_study_plate_not_on_its_early_value(studies):
 
 def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
     case = preset_at_4us(studies, "v3_t2", 2.0, {"crater_diameter_mm": 3.0,
-                                               "hole_diameter_mm": None}, perforated=False)
+                                                 "hole_diameter_mm": None}, perforated=False)
     root = time_study(studies, "v3_t2", 2.0, {
         4.0: {"crater_diameter_mm": 3.0, "hole_diameter_mm": 0.0},
         9.0: {"crater_diameter_mm": 3.0, "hole_diameter_mm": 1.0},
@@ -306,7 +306,7 @@ def test_an_answer_the_spacing_study_sets_to_zero_keeps_its_spread_in_time(studi
 
 def test_a_late_crater_with_two_ridges_is_marked_with_the_other_ridge(studies, capsys):
     case = preset_at_4us(studies, "v3_t2", 2.0, {"crater_diameter_mm": 4.0,
-                                               "hole_diameter_mm": None}, perforated=False)
+                                                 "hole_diameter_mm": None}, perforated=False)
     root = time_study(studies, "v3_t2", 2.0, {
         4.0: {"crater_diameter_mm": 4.0, "hole_diameter_mm": 0.0},
         9.0: {"crater_diameter_mm": 4.1, "hole_diameter_mm": 0.0},
