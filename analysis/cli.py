@@ -213,6 +213,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "at the last; carries each studied case's answers to that time (the "
                    "repository's doc/data/time20; 'none': the answers at the preset's read-out "
                    "time)")
+    p.add_argument("--time-edges", default=str(REPO / "doc" / "data" / "time20_free"),
+                   metavar="DIR", help="free-edge runs of time-study cases, <case>/<name>.json "
+                   "as in --time: the study plate's own edge bias at the last time (the "
+                   "repository's doc/data/time20_free; 'none': not counted)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("matrix", help="every case folder of a glob: table and trend plots",
                        description="Analyse every case folder matching the patterns (quote them: "
@@ -421,7 +425,8 @@ def _resolution(args) -> int:
 def _uncertainty(args) -> int:
     from analysis.uncertainty import markdown, uncertainty
     result = uncertainty(args.cases, args.resolution, args.plate, args.reference, args.preset_dx,
-                         None if args.time == "none" else args.time)
+                         None if args.time == "none" else args.time,
+                         None if args.time_edges == "none" else args.time_edges)
     print(to_json(result) if args.json else markdown(result), end="")
     return 0
 

@@ -49,6 +49,12 @@ estimate at the preset's time is 0 (a hole that the spacing study closes), takes
 f_t = max(q_late + f - q, 0) with the preset's U as it is and the change unscaled. The answer
 is converged in time when that change is within the rule's tolerance (or its floor).
 
+**The study plate's own edges at t_end** (--time-edges DIR, one folder per case with the answers
+of the same run with free edges, `--var edges=free`, at the same times; doc/data/time20_free):
+e_t = (q_free(t_end) - q_late) / q_late, from the case of the same plate thickness, else the
+largest |e_t| of all of them, adds a fourth part |e_t| f_t to U_t. (The preset plate's edge bias
+e of the preset's time stays inside U / f, the second part.)
+
 Without a time study the answers are those at the preset's read-out time; where the case has a
 read-out judgment (the --json output of analysis readout, readout.json beside answers.json, or
 <stem>.readout.json beside an answers file <stem>.json) its trend per us is reported beside each
@@ -102,6 +108,8 @@ class AnswerUncertainty:
     estimate_at_preset_time: float | None = None   # f before the time factor
     # the crater at t_end has a second ridge (analysis crater): that ridge's diameter, else None
     time_second_ridge: float | None = None
+    time_edge_bias: float | None = None  # e_t: free against held edges of the study's plate at t_end
+    time_edge_from: str | None = None
 
 
 def load_case_answers(path: str | Path) -> tuple[dict, dict | None]:
@@ -176,6 +184,43 @@ def time_studies(root: str | Path | None) -> dict:
     return studies
 
 
+def time_edge_studies(root: str | Path | None, times: dict) -> dict:
+    """case -> {"thickness_mm", "biases": {answer: e_t}}: the case's free-edge run at the last
+    time of its (held) time study in `times`, against that study's answers there. A free-edge
+    case without a held time study in `times` has nothing to be compared with and is left out
+    (the report lists the cases used, studied_time_edges)."""
+    studies = {}
+    for case, free in time_studies(root).items():
+        if case not in times:
+            continue
+        held = times[case]["answers"][-1]
+        t_end = held.get("time_us", math.nan)
+        late = min(free["answers"], key=lambda a: abs(a.get("time_us", math.inf) - t_end))
+        if not abs(late.get("time_us", math.inf) - t_end) <= 0.02 * t_end:
+            raise AnalysisError(f"{root}/{case}: no free-edge answers at the held run's last "
+                                f"time {t_end:.4g} us (nearest {late.get('time_us')} us)")
+        biases = {}
+        for name in QUANTITIES:
+            q, ref = _value(late, name), _value(held, name)
+            if q is not None and ref:
+                biases[name] = (q - ref) / ref
+        studies[case] = {"thickness_mm": held.get("thickness_mm"), "biases": biases}
+    return studies
+
+
+def _edge_bias(name: str, thickness_mm, edges: dict) -> tuple[float | None, str | None]:
+    """(bias, case) of an answer from an edge study: the case of the same plate thickness, else
+    the one of the largest |bias|; (None, None) when no case measured the answer."""
+    same = [c for c, s in edges.items() if s["thickness_mm"] == thickness_mm and name in s["biases"]]
+    if same:
+        return edges[same[0]]["biases"][name], same[0]
+    known = [(abs(s["biases"][name]), c) for c, s in edges.items() if name in s["biases"]]
+    if not known:
+        return None, None
+    _, case = max(known)
+    return edges[case]["biases"][name], case
+
+
 def _time_floor(name: str, answers: dict) -> float:
     """The read-out rule's floor (analysis.readout.floor_of) of an answer, by its unit."""
     kind = "length" if name.endswith("_mm") else "mass" if name.endswith("_mg") else "other"
@@ -221,8 +266,9 @@ def time_judgment(study: dict, name: str) -> tuple[float | None, float | None, b
 
 
 def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | None,
-               study: dict) -> None:
-    """Carry f and U from the preset's read-out time to the time study's last time."""
+               study: dict, edge: tuple[float | None, str | None] = (None, None)) -> None:
+    """Carry f and U from the preset's read-out time to the time study's last time; edge is the
+    study plate's own edge bias there and the case it comes from (_edge_bias)."""
     series = study["answers"]
     late = series[-1]
     t_end = late.get("time_us")
@@ -265,6 +311,9 @@ def apply_time(result: "AnswerUncertainty", name: str, preset_time_us: float | N
     result.time_factor = r
     if change is not None:
         parts.append(change * (f_t / q_late) if r is not None and q_late else change)
+    result.time_edge_bias, result.time_edge_from = edge
+    if result.time_edge_bias is not None:
+        parts.append(abs(result.time_edge_bias) * f_t)
     result.estimate = f_t
     result.uncertainty = math.sqrt(sum(p * p for p in parts)) if parts else None
     if result.uncertainty is not None:
@@ -287,14 +336,16 @@ def _value(answers: dict, name: str) -> float | None:
 
 
 def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, roundoff: dict,
-                       readout: dict | None, times: dict | None = None) -> AnswerUncertainty:
+                       readout: dict | None, times: dict | None = None,
+                       time_edges: dict | None = None) -> AnswerUncertainty:
     case = answers["case"]
     q = _value(answers, name)
     result = AnswerUncertainty(name, q)
     if q is None:
         result.spacing_method = "none"
         if times and case in times:
-            apply_time(result, name, answers.get("time_us"), times[case])
+            apply_time(result, name, answers.get("time_us"), times[case],
+                       _edge_bias(name, answers.get("thickness_mm"), time_edges or {}))
         return result
     # spacing
     own = studies.get(case, {}).get("quantities", {}).get(name)
@@ -324,16 +375,7 @@ def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, rou
     result.estimate = f
     result.spacing_uncertainty = u
     # edges
-    same = [c for c, s in edges.items()
-            if s["thickness_mm"] == answers.get("thickness_mm") and name in s["biases"]]
-    if same:
-        result.edge_from = same[0]
-        result.edge_bias = edges[same[0]]["biases"][name]
-    else:
-        known = [(abs(s["biases"][name]), c) for c, s in edges.items() if name in s["biases"]]
-        if known:
-            _, result.edge_from = max(known)
-            result.edge_bias = edges[result.edge_from]["biases"][name]
+    result.edge_bias, result.edge_from = _edge_bias(name, answers.get("thickness_mm"), edges)
     # round-off
     if name in roundoff:
         rel, absolute = roundoff[name]
@@ -344,7 +386,8 @@ def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, rou
         result.low = max(f - result.uncertainty, 0.0)
         result.high = f + result.uncertainty
     if times and case in times:
-        apply_time(result, name, answers.get("time_us"), times[case])
+        apply_time(result, name, answers.get("time_us"), times[case],
+                   _edge_bias(name, answers.get("thickness_mm"), time_edges or {}))
     elif readout is not None and name in READOUT:
         judged = readout.get("quantities", {}).get(name)
         if judged is not None:
@@ -354,11 +397,12 @@ def answer_uncertainty(name: str, answers: dict, studies: dict, edges: dict, rou
 
 
 def uncertainty(cases: list, resolution_root=None, plate_root=None, reference=None,
-                preset_dx_mm: float = 0.125, time_root=None) -> dict:
+                preset_dx_mm: float = 0.125, time_root=None, time_edge_root=None) -> dict:
     studies = resolution_studies(resolution_root, preset_dx_mm)
     edges = edge_studies(plate_root)
     roundoff = roundoff_spreads(reference)
     times = time_studies(time_root)
+    time_edges = time_edge_studies(time_edge_root, times) if times else {}
     rows = {}
     for path in cases:
         answers, readout = load_case_answers(path)
@@ -371,10 +415,12 @@ def uncertainty(cases: list, resolution_root=None, plate_root=None, reference=No
             "perforated_late": late.get("perforated") if late else None,
             "time_late_us": late.get("time_us") if late else None,
             "answers": {name: asdict(answer_uncertainty(name, answers, studies, edges, roundoff,
-                                                        readout, times)) for name in QUANTITIES}}
+                                                        readout, times, time_edges))
+                        for name in QUANTITIES}}
     ordered = dict(sorted(rows.items(), key=lambda item: _case_key(item[0])))
     return {"preset_dx_mm": preset_dx_mm, "studied_spacing": sorted(studies),
-            "studied_edges": sorted(edges), "studied_time": sorted(times), "cases": ordered}
+            "studied_edges": sorted(edges), "studied_time": sorted(times),
+            "studied_time_edges": sorted(time_edges), "cases": ordered}
 
 
 def _case_key(case: str):
@@ -432,8 +478,11 @@ def markdown(result: dict) -> str:
                      f"({', '.join(result['studied_time'])}): with q(T) that run's value at T, f "
                      "between f q(T) / q and q(T) + f - q (the spacing correction of the preset's "
                      "time as a factor or as an offset), U with half their difference and the "
-                     "run's change over the read-out window; * then means still moving at T (not "
-                     "converged by the read-out rule).")
+                     "run's change over the read-out window"
+                     + (" and the study plate's own edge bias at T, free against held edges, from "
+                        f"{', '.join(result['studied_time_edges'])} (the same plate thickness, "
+                        "else the largest)" if result.get("studied_time_edges") else "")
+                     + "; * then means still moving at T (not converged by the read-out rule).")
     if any(row["answers"]["crater_diameter_mm"].get("time_second_ridge") is not None
            for row in result["cases"].values()):
         lines.append("")

@@ -323,3 +323,33 @@ def test_a_late_crater_with_two_ridges_is_marked_with_the_other_ridge(studies, c
     row = next(line for line in out.splitlines() if line.startswith("| v3_t2"))
     assert "@12 (2 ridges: 4.1)" in row.split("|")[3]
     assert "(2 ridges: D): the crater at T has a second ridge" in out
+
+
+def test_the_study_plates_own_edges_at_the_late_time_add_their_bias(studies):
+    """A free-edge run of a time-study case (doc/data/time20_free) gives the study plate's edge
+    bias at t_end, e_t = (free - held) / held; it adds |e_t| f_t to U_t, for the cases of the same
+    thickness, and the largest |e_t| for the other thicknesses."""
+    cases = [preset_at_4us(studies, c, t, {"front_ejecta_mass_mg": 4.0})
+             for c, t in (("v3_t4", 4.0), ("v5_t4", 4.0), ("v3_t2", 2.0))]
+    held = {4.0: {"front_ejecta_mass_mg": 4.0}, 12.0: {"front_ejecta_mass_mg": 6.0}}
+    for c, t in (("v3_t4", 4.0), ("v5_t4", 4.0), ("v3_t2", 2.0)):
+        root = time_study(studies, c, t, held)
+    without = uncertainty(cases, studies / "resolution", studies / "plate",
+                          studies / "reference.json", time_root=root)
+    free_root = time_study(studies / "free", "v3_t4", 4.0, {
+        4.0: {"front_ejecta_mass_mg": 4.0}, 12.0: {"front_ejecta_mass_mg": 5.7}})
+    got = uncertainty(cases, studies / "resolution", studies / "plate", studies / "reference.json",
+                      time_root=root, time_edge_root=free_root)
+    assert got["studied_time_edges"] == ["v3_t4"]
+    for case in ("v3_t4", "v5_t4", "v3_t2"):
+        a = got["cases"][case]["answers"]["front_ejecta_mass_mg"]
+        b = without["cases"][case]["answers"]["front_ejecta_mass_mg"]
+        assert a["time_edge_bias"] == pytest.approx(-0.05) and a["time_edge_from"] == "v3_t4"
+        assert a["estimate"] == b["estimate"]
+        assert a["uncertainty"] == pytest.approx(math.hypot(b["uncertainty"], 0.05 * a["estimate"]))
+        assert b["time_edge_bias"] is None
+    # not counted for an answer the free run does not measure, nor at the preset's time
+    assert got["cases"]["v3_t4"]["answers"]["hole_diameter_mm"]["time_edge_bias"] is None
+    at_4us = uncertainty(cases, studies / "resolution", studies / "plate",
+                         studies / "reference.json", time_edge_root=free_root)
+    assert at_4us["studied_time_edges"] == []
