@@ -13,7 +13,7 @@ of each chunk (max / mean: 1 is even), and the largest relative difference of th
 from the first variant's (the answers must not depend on the decomposition beyond round-off).
 Writes <out>/<date>-<host>-balance.md and keeps the logs. The ejecta of the study's cases widen the
 shrink-wrapped box sideways while the plate stays put, so a fixed cut of the box drifts away from
-the particles: doc/benchmarks.md, "Load balance".
+the particles: doc/benchmarks.md, "Load balance on several ranks".
 """
 from __future__ import annotations
 
@@ -122,14 +122,15 @@ def main(argv=None) -> int:
     started = datetime.datetime.now()
     info = machine_info()
     args.out.mkdir(parents=True, exist_ok=True)
-    stem = unique_stem(args.out, f"{started:%Y-%m-%d}-{re.sub(r'[^A-Za-z0-9_.-]', '_', info['host'])}-balance")
+    host = re.sub(r"[^A-Za-z0-9_.-]", "_", info["host"])
+    stem = unique_stem(args.out, f"{started:%Y-%m-%d}-{host}-balance")
     logdir = args.out / f"{stem}-logs"
     logdir.mkdir()
     runs: list[BalanceRun] = []
     for repeat in range(1, args.repeat + 1):
         for balance in variants:
-            print(f"run_balance: balance {balance}, {args.ranks} ranks, round {repeat}/{args.repeat} ...",
-                  flush=True)
+            print(f"run_balance: balance {balance}, {args.ranks} ranks, "
+                  f"round {repeat}/{args.repeat} ...", flush=True)
             r = run_case(balance, repeat, args, logdir)
             print(f"run_balance:   {r.error or f'loop time {r.loop_time_s:.1f} s, {r.steps} steps'}",
                   flush=True)
