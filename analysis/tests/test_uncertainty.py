@@ -65,6 +65,13 @@ def preset_at_4us(root, case, thickness, values, perforated=True):
     return path
 
 
+def cli(root, case, *extra) -> int:
+    """`analysis uncertainty` on one case with the machined studies under root."""
+    return main(["uncertainty", str(case), "--resolution", str(root / "resolution"),
+                 "--plate", str(root / "plate"), "--reference", str(root / "reference.json"),
+                 *extra])
+
+
 def run(root, cases):
     return uncertainty(cases, root / "resolution", root / "plate", root / "reference.json")
 
@@ -159,9 +166,7 @@ def test_readout_trend_is_reported_and_marked(studies, capsys):
     assert got["front_ejecta_mass_mg"]["time_converged"] is False
     assert got["crater_diameter_mm"]["time_converged"] is True
     # --time none: without the repository's time study (it holds a v5_t1)
-    assert main(["uncertainty", str(case), "--resolution", str(studies / "resolution"),
-                 "--plate", str(studies / "plate"), "--reference",
-                 str(studies / "reference.json"), "--time", "none"]) == 0
+    assert cli(studies, case, "--time", "none") == 0
     table = capsys.readouterr().out
     row = next(line for line in table.splitlines() if line.startswith("| v5_t1"))
     cells = [c.strip() for c in row.strip("|").split("|")]
@@ -264,9 +269,7 @@ def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
     assert hole["estimate"] == 1.02 and hole["spacing_method"] == "none"
     assert hole["time_factor"] is None and hole["uncertainty"] == pytest.approx(0.02)
     assert got["cases"]["v3_t2"]["perforated_late"] is True
-    assert main(["uncertainty", str(case), "--resolution", str(studies / "resolution"),
-                 "--plate", str(studies / "plate"), "--reference",
-                 str(studies / "reference.json"), "--time", str(root)]) == 0
+    assert cli(studies, case, "--time", str(root), "--time-edges", "none") == 0
     row = next(line for line in capsys.readouterr().out.splitlines()
                if line.startswith("| v3_t2"))
     cells = [c.strip() for c in row.strip("|").split("|")]
@@ -316,9 +319,7 @@ def test_a_late_crater_with_two_ridges_is_marked_with_the_other_ridge(studies, c
                       studies / "reference.json", time_root=root)
     assert got["cases"]["v3_t2"]["answers"]["crater_diameter_mm"]["time_second_ridge"] == 4.1
     assert got["cases"]["v3_t2"]["answers"]["hole_diameter_mm"]["time_second_ridge"] is None
-    assert main(["uncertainty", str(case), "--resolution", str(studies / "resolution"),
-                 "--plate", str(studies / "plate"), "--reference",
-                 str(studies / "reference.json"), "--time", str(root)]) == 0
+    assert cli(studies, case, "--time", str(root), "--time-edges", "none") == 0
     out = capsys.readouterr().out
     row = next(line for line in out.splitlines() if line.startswith("| v3_t2"))
     assert "@12 (2 ridges: 4.1)" in row.split("|")[3]
