@@ -6,6 +6,7 @@ read_restart is the run continued in the same process.
 import re
 
 import numpy as np
+import pytest
 
 from analysis.dumpio import read_last_frame
 from deckrun import POTENTIALS, REPO, run_ok
@@ -45,12 +46,20 @@ def relative_difference(a, b, columns=("x", "y", "z")):
     return np.abs(xa - xb).max() / np.abs(xa).max()
 
 
-def test_same_answer_on_1_2_and_4_ranks(tmp_path):
+@pytest.fixture(scope="module")
+def one_rank(tmp_path_factory):
+    """The final frame of the short impact on one rank, by initial lattice site."""
+    directory = tmp_path_factory.mktemp("np1")
+    run_ok(with_initial_dump(DECK) + FINAL, directory, variables=SMALL)
+    return by_initial_site(directory)
+
+
+def test_same_answer_on_1_2_and_4_ranks(tmp_path, one_rank):
     frames = {}
-    for n in (1, 2, 4):
+    for n in (2, 4):
         run_ok(with_initial_dump(DECK) + FINAL, tmp_path / f"np{n}", nprocs=n, variables=SMALL)
         frames[n] = by_initial_site(tmp_path / f"np{n}")
-    reference = frames[1]
+    reference = one_rank
     assert reference.natoms > 1000
     # the projectile has moved and deformed the plate, and material has failed next to intact
     # material (the failure rules, and the flags the ranks exchange for them, are exercised)
@@ -62,7 +71,7 @@ def test_same_answer_on_1_2_and_4_ranks(tmp_path):
         assert np.array_equal(frames[n]["f_damage[2]"], reference["f_damage[2]"]), f"{n} ranks"
 
 
-def test_rebalanced_ranks_give_the_one_rank_answer(tmp_path):
+def test_rebalanced_ranks_give_the_one_rank_answer(tmp_path, one_rank):
     # thresh 1.0: the cuts move at every check (every 20 steps), not only when uneven; the deck
     # examples/impact/in.impact uses the same fix with thresh 1.1
     balanced = with_initial_dump(DECK).replace(
@@ -71,8 +80,7 @@ def test_rebalanced_ranks_give_the_one_rank_answer(tmp_path):
     result = run_ok(balanced, tmp_path / "balanced", nprocs=2, variables=SMALL)
     iterations = re.search(r"balance: iterations (\d+) imbalance before ([0-9.]+)", result.output)
     assert iterations and int(iterations.group(1)) > 0, result.output[-2000:]
-    run_ok(with_initial_dump(DECK) + FINAL, tmp_path / "np1", variables=SMALL)
-    reference, frame = by_initial_site(tmp_path / "np1"), by_initial_site(tmp_path / "balanced")
+    reference, frame = one_rank, by_initial_site(tmp_path / "balanced")
     assert relative_difference(frame, reference) < 1e-9
     assert relative_difference(frame, reference, ("vx", "vy", "vz")) < 1e-6
     assert np.array_equal(frame["f_damage[2]"], reference["f_damage[2]"])
