@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerate the tables of doc/impact_decks.md that are computed from doc/data, or check them.
+"""Regenerate the tables of doc/results_3d.md that are computed from doc/data, or check them.
 
     /usr/bin/python3 scripts/doc_tables.py            # rewrite the tables in place
     /usr/bin/python3 scripts/doc_tables.py --check    # exit 1 if a table differs from the data
@@ -24,7 +24,7 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-DOC = REPO / "doc" / "impact_decks.md"
+DOC = REPO / "doc" / "results_3d.md"
 END = "<!-- end table -->"
 
 
@@ -34,7 +34,7 @@ def _run(args: list[str]) -> str:
 
 
 def uncertainty_table(extra: list[str]) -> str:
-    """The 15-case table with its legend, as doc/impact_decks.md holds it."""
+    """The 15-case table with its legend, as doc/results_3d.md holds it."""
     cases = sorted(str(p.relative_to(REPO)) for p in (REPO / "doc/data/quick_quarter").glob("v*_t*"))
     lines = _run(["-m", "analysis", "uncertainty"] + cases + extra).splitlines()
     table = [line for line in lines if line.startswith("|")]

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The read-out time study as a Markdown table (doc/impact_decks.md, section Read-out time).
+"""The read-out time study as a Markdown table (doc/results_3d.md, section Read-out time).
 
     /usr/bin/python3 scripts/time_study_table.py [doc/data/time20]
 

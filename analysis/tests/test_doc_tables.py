@@ -1,4 +1,4 @@
-"""The computed tables of doc/impact_decks.md are those of doc/data (scripts/doc_tables.py)."""
+"""The computed tables of doc/results_3d.md are those of doc/data (scripts/doc_tables.py)."""
 import importlib.util
 import subprocess
 import sys
