@@ -93,7 +93,7 @@ the same estimator on the intact part of the plate body, B_i = the particles of 
 Why: the floor of a thick target is lined with failed material (D = 1: no strength, no tension).
 That lining keeps the velocity the unloading gave it, because nothing can pull it back: on the
 4 mm plates the crater depth d shrinks with the read-out time (at 3 km/s the lining drifts
-towards the front at 30-36 m/s from 4 us on; doc/impact_decks.md, section Read-out time), while
+towards the front at 30-36 m/s from 4 us on; doc/results_3d.md, section Read-out time), while
 the intact floor below it stays. d is the crater as the particles show it, lining included; d_i
 is the depth to material that still has its strength (B_i is a part of B, so d_i >= d up to the
 median over fewer cells). We read the two as bounds of a real crater's floor (the lining is

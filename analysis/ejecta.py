@@ -12,7 +12,7 @@ particles faster than FAST_SPEED (0.1 km/s) in the lab frame: pieces that come o
 or the petals at tens of m/s unlink from the plate late (the quick v3_t1 case on the 20 mm plate
 loses its crater lip, a ring of 2.8 mg of plate material at r = 1.0-1.8 mm moving off at a median
 55 m/s, between 11.7 and 12 us) and keep the total moving, while the fast part stops changing
-early (doc/impact_decks.md, section Read-out time). Fragments: the number of distinct fragment IDs
+early (doc/results_3d.md, section Read-out time). Fragments: the number of distinct fragment IDs
 (c_ej[1]) of the class. `cross_check` compares these with the compute's thermo output at the
 frame's timestep: c_ej[2] (front mass), c_ej[4] (rear mass), c_ej[11] (target mass), c_ej[1] /
 c_ej[3] / c_ej[5] (front / rear / all fragments), and M_target + M_front + M_rear + lost mass

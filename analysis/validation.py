@@ -144,7 +144,7 @@ def late_partners(late: list[Case], cases: list[Case]) -> dict[str, str]:
 
 def read_late_cases(time_dir: str | Path) -> list[Case]:
     """The last answers of each read-out time study in time_dir (`<case>/t<T>us.json`, written by
-    `python3 -m analysis all <case> --time T --json`; doc/impact_decks.md, section Read-out
+    `python3 -m analysis all <case> --time T --json`; doc/results_3d.md, section Read-out
     time), as cases: the answers read at the latest time each case was run to."""
     from analysis.uncertainty import time_studies
     cases = [_named_case(name, found["answers"][-1])
@@ -759,7 +759,7 @@ def _late_section(late: list[Case], early_rows: dict[str, list[dict]], late_dir,
     dx = sorted({f"{c.get('dx_mm'):g}" for c in late if c.get("dx_mm") is not None})
     w("\n## 7. Read later: the read-out time study\n")
     w(f"The same comparisons for the {len(late)} cases of the read-out time study in "
-      f"`{_display(late_dir)}` ({', '.join(dx) or '?'} mm spacing; doc/impact_decks.md, section Read-out "
+      f"`{_display(late_dir)}` ({', '.join(dx) or '?'} mm spacing; doc/results_3d.md, section Read-out "
       "time, says on which plate and to which cap they were run), each read at the last time "
       "it was run to. The last column is the same comparison in sections 1-4, at the preset's "
       "time.\n")

@@ -798,7 +798,7 @@ READOUT = "readout.json"
 
 
 def readout(case: Case, args) -> dict | None:
-    """The read-out judgment of a done case (`python3 -m analysis readout`, issue 14's rule):
+    """The read-out judgment of a done case (`python3 -m analysis readout`, the read-out rule):
     cached in <case>/analysis/readout.json while the case and the rule's settings are the same.
     None when the analysis failed (its error is in analysis/error.txt)."""
     folder = case.folder

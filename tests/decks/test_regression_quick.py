@@ -6,7 +6,7 @@ reference values are the matrix run on 1 rank, this test runs on 2, so it checks
 the rank-count independence at once.
 
 The references are the quarter model (the reference's "symmetry", scripts/run_matrix.py --symmetry):
-the quick preset's model since issue 14 (doc/impact_decks.md, "The quick matrix"). CI runs the
+the quick preset's model (doc/results_3d.md, "The quick matrix, quarter model"). CI runs the
 thinnest plate at 1, 3, 5 and 10 km/s and the 2 mm plate at 5 km/s, at the ballistic limit (about
 4 minutes on 2 cores). The whole matrix on demand (about 20 minutes on 2 cores):
 
