@@ -16,6 +16,7 @@
 
 #include "fix_sph_damage.h"
 #include "fix_sph_impact.h"
+#include "material_file.h"
 #include "physics/material_parser.h"
 #include "physics/symmetry.h"
 
@@ -28,14 +29,12 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "potential_file_reader.h"
 #include "update.h"
 #include "utils.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 
 using namespace LAMMPS_NS;
 using namespace SPHImpact;
@@ -194,7 +193,7 @@ void PairSPHImpact::coeff(int narg, char **arg)
   if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
     error->all(FLERR, "Pair_coeff sph/impact must be given for * *, not {} {}", arg[0], arg[1]);
 
-  std::vector<Material> file_materials = read_material_file(arg[2]);
+  std::vector<Material> file_materials = readMaterialFile(lmp, arg[2]);
 
   // keep only the materials used, in the order they are first named
   materials.clear();
@@ -202,12 +201,9 @@ void PairSPHImpact::coeff(int narg, char **arg)
   for (int itype = 1; itype <= ntypes; itype++) {
     const std::string name = arg[2 + itype];
     const Material *found = findMaterial(file_materials, name);
-    if (!found) {
-      std::string known;
-      for (const auto &m : file_materials) known += " " + m.name;
+    if (!found)
       error->all(FLERR, "Pair_coeff sph/impact: material {} for atom type {} is not in file {} (it has:{})",
-                 name, itype, arg[2], known);
-    }
+                 name, itype, arg[2], materialNames(file_materials));
     int index = -1;
     for (size_t k = 0; k < materials.size(); k++)
       if (materials[k].name == name) index = static_cast<int>(k);
@@ -221,48 +217,6 @@ void PairSPHImpact::coeff(int narg, char **arg)
   }
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) setflag[i][j] = 1;
-}
-
-// Rank 0 reads the file through LAMMPS' potential-file reader (which finds it in LAMMPS_POTENTIALS
-// too, strips comments and checks the UNITS: tag against the units command); all ranks parse the
-// same lines, so a bad record gives the same error everywhere.
-std::vector<Material> PairSPHImpact::read_material_file(const std::string &file)
-{
-  std::string text;
-  if (comm->me == 0) {
-    const std::string path = utils::get_potential_file_path(file);
-    if (path.empty())
-      error->one(FLERR, "Cannot open sph/impact material file {}: no such file (also searched in "
-                 "LAMMPS_POTENTIALS)", file);
-    if (std::filesystem::is_directory(path))
-      error->one(FLERR, "Cannot open sph/impact material file {}: it is a directory, expected a file",
-                 file);
-    if (utils::get_potential_units(path, "sph/impact material").empty())
-      error->one(FLERR, "Sph/impact material file {} has no UNITS: tag in its first line: "
-                 "expected '# ... UNITS: si ...'", file);
-    PotentialFileReader reader(lmp, file, "sph/impact material");
-    char *line;
-    while ((line = reader.next_line())) {
-      text += line;
-      text += '\n';
-    }
-  }
-  int length = static_cast<int>(text.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, world);
-  text.resize(length);
-  MPI_Bcast(text.data(), length, MPI_CHAR, 0, world);
-
-  std::vector<std::vector<std::string>> lines;
-  for (const auto &line : utils::split_lines(text)) {
-    auto words = utils::split_words(line);
-    if (!words.empty()) lines.push_back(words);
-  }
-  try {
-    return parseMaterialRecords(lines);
-  } catch (MaterialError &e) {
-    error->all(FLERR, "Sph/impact material file {}: {}", file, e.what());
-  }
-  return {};
 }
 
 /* ---------------------------------------------------------------------- */

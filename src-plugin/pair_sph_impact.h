@@ -209,7 +209,6 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   bool candidates_valid() const;
 
   void allocate();
-  std::vector<Material> read_material_file(const std::string &file);
 };
 
 }    // namespace SPHImpact

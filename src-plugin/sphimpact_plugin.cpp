@@ -10,6 +10,7 @@
 #include "fix_sph_damage.h"
 #include "fix_sph_impact.h"
 #include "pair_sph_impact.h"
+#include "sph_material.h"
 
 using namespace LAMMPS_NS;
 
@@ -26,6 +27,11 @@ static Compute *compute_sph_ejecta_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_sph_impact_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new SPHImpact::FixSPHImpact(lmp, argc, argv);
+}
+
+static Command *sph_material_creator(LAMMPS *lmp)
+{
+  return new SPHImpact::SPHMaterial(lmp);
 }
 
 static Fix *fix_sph_damage_creator(LAMMPS *lmp, int argc, char **argv)
@@ -69,5 +75,11 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   plugin.name = "sph/ejecta";
   plugin.info = "sph-impact " SPH_IMPACT_VERSION ": fragments and front/rear ejecta of a plate";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_sph_ejecta_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "sph_material";
+  plugin.info = "sph-impact " SPH_IMPACT_VERSION ": a material record's property as a variable";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_material_creator;
   (*register_plugin)(&plugin, lmp);
 }
