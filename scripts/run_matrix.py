@@ -24,11 +24,14 @@ fragments (doc/analysis.md).
 Case folders and run records. The folder of a case is named v<speed>_t<thickness>, followed by
 _<variable><value> for every setting given with --var (or --materials study) that is not the
 default of its preset and symmetry: v3_t1_diameter2, v3_t1_dx0.08_side10, v3_t1_edgesfree,
-v3_t1_materialsstudy_softeningoff. So two cases of other settings never share a folder, and a
-case asked for with other settings runs in its own fresh folder. The deck writes every setting
-into the folder's run.json (the run record); the runner compares it with the case asked for
-before it skips, resumes or extends anything: a folder whose record differs (a folder renamed by
-hand, a deck run by hand with other -var values, a changed material file) is refused with the
+v3_t1_materialsstudy_softeningoff, v3_t1_projectile_materialAl7075-T6; a material file
+(--var material_file=...) whose content is not the default file's by its name without folder
+and extension: v3_t1_material_fileAl-dense. So two cases of other settings never share a
+folder, and a case asked for with other settings runs in its own fresh folder. The deck writes
+every setting into the folder's run.json (the run record), with the SHA-256 of the material file
+the runner gives it; the runner compares it with the case asked for before it skips, resumes or
+extends anything: a folder whose record differs (a folder renamed by hand, a deck run by hand
+with other -var values, a changed or other material file of the same name) is refused with the
 differences named, never reused; move it away or use another --out. A finished folder older
 than the record (impact.done only) is refused too, whatever its marker says: it was made with the
 physics of its time (instant failure was the deck's default, no Johnson-Cook hand-over), which
@@ -137,25 +140,30 @@ def fmt(x: float) -> str:
 
 # The deck's settings that make a case, in the order of the folder name's suffixes: the key of
 # the run record (run.json, "case" and "physics"), the deck variable, and the deck's default
-# (None: from the preset, dx and side, from the materials, rho1 and rho2, or from the symmetry,
-# the lattice shifts). tests/decks/test_impact_deck.py checks these defaults against the deck's.
+# (None: from the preset, dx and side, from the materials, the material file, or from the
+# symmetry, the lattice shifts). tests/decks/test_impact_deck.py checks these defaults against
+# the deck's. The material file is compared by its content (MATERIAL_FILE), not its path.
 SETTINGS = (("speed_km_s", "speed", None), ("thickness_mm", "thickness", None),
             ("diameter_mm", "diameter", 1.0), ("dx_mm", "dx", None), ("side_mm", "side", None),
             ("plate", "plate", "square"), ("edges", "edges", "held"),
             ("symmetry", "symmetry", "none"), ("x0_mm", "x0", 0.0), ("y0_mm", "y0", 0.0),
             ("xshift", "xshift", None), ("yshift", "yshift", None), ("zshift", "zshift", None),
-            ("materials", "materials", "literature"), ("rho1_kg_m3", "rho1", None),
-            ("rho2_kg_m3", "rho2", None), ("temperature", "temperature", "thermal"),
+            ("materials", "materials", "literature"), ("material_file", "material_file", None),
+            ("plate_material", "target_material", "Al6061-T6"),
+            ("projectile_material", "projectile_material", "Al2024-T3"),
+            ("temperature", "temperature", "thermal"),
             ("melt", "melt", "lindemann"), ("spall", "spall", "material"),
             ("softening", "softening", "crack_band"))
 NUMBERS = {"speed_km_s", "thickness_mm", "diameter_mm", "dx_mm", "side_mm", "x0_mm", "y0_mm",
-           "xshift", "yshift", "zshift", "rho1_kg_m3", "rho2_kg_m3"}
-DENSITIES = {"literature": (2703.0, 2785.0), "study": (2700.0, 2780.0)}   # rho1, rho2 (deck)
+           "xshift", "yshift", "zshift"}
+MATERIAL_FILE = "material_file"
 # deck variables the runner sets itself (its own options, or the resume machinery)
 RUNNER_VARIABLES = {"speed": "--speeds", "thickness": "--thicknesses", "time": "--time",
                     "resolution": "--resolution", "materials": "--materials",
                     "symmetry": "--symmetry", "resume": None, "restart_file": None,
                     "logfile": None, "check": None}
+# deck variables that are no settings: the deck takes them from the material file
+FROM_MATERIAL_FILE = ("rho1", "rho2")
 
 
 def setting_value(key: str, text):
@@ -174,16 +182,41 @@ def same_setting(a, b) -> bool:
     return str(a) == str(b)
 
 
+def same_material_file(a, b) -> bool:
+    """Two material files are the same when their contents are (SHA-256): a copy elsewhere, or
+    the repository's file seen from another checkout, is the same file; where either cannot be
+    read, when they are the same path."""
+    sha_a, sha_b = file_sha256(Path(str(a))), file_sha256(Path(str(b)))
+    if "unknown" in (sha_a, sha_b):
+        return os.path.abspath(str(a)) == os.path.abspath(str(b))
+    return sha_a == sha_b
+
+
+def same_value(key: str, a, b) -> bool:
+    """Whether two values of the setting `key` are the same (same_setting, same_material_file)."""
+    return same_material_file(a, b) if key == MATERIAL_FILE else same_setting(a, b)
+
+
+def default_material_file(materials: str, potentials: Path = POTENTIALS) -> str:
+    """The deck's default material_file: ${potentials}/Al_${materials}.sphimpact."""
+    return str(Path(potentials) / f"Al_{materials}.sphimpact")
+
+
+def potentials_of(args) -> Path:
+    """The folder of the default material files the deck is given (--var potentials=...)."""
+    return Path(os.path.abspath(args.var.get("potentials", POTENTIALS)))
+
+
 def default_settings(speed: float, thickness: float, resolution: str, symmetry: str,
-                     materials: str) -> dict:
+                     materials: str, potentials: Path = POTENTIALS) -> dict:
     """The deck's settings of a case given only its speed, thickness, preset, symmetry and
-    materials (the derived defaults: the preset's dx and side, the materials' densities, the
+    materials (the derived defaults: the preset's dx and side, the materials' file, the
     symmetry's lattice shifts)."""
     preset = PRESETS[resolution]
     derived = {"speed_km_s": speed, "thickness_mm": thickness, "dx_mm": preset["dx"],
-               "side_mm": preset["side"], "symmetry": symmetry, "materials": materials}
+               "side_mm": preset["side"], "symmetry": symmetry, "materials": materials,
+               MATERIAL_FILE: default_material_file(materials, potentials)}
     settings = {key: derived.get(key, default) for key, _, default in SETTINGS}
-    settings["rho1_kg_m3"], settings["rho2_kg_m3"] = DENSITIES.get(materials, (None, None))
     settings["xshift"], settings["yshift"], settings["zshift"] = SHIFTS.get(symmetry, (0.0,) * 3)
     if symmetry == "axisymmetric":
         settings["plate"] = "disc"            # the deck builds no other plate in the r-z plane
@@ -195,7 +228,7 @@ def asked_settings(speed: float, thickness: float, args) -> dict:
     given = {key: setting_value(key, args.var[var]) for key, var, _ in SETTINGS if var in args.var}
     settings = default_settings(speed, thickness, args.resolution,
                                 given.get("symmetry", args.symmetry),
-                                given.get("materials", args.materials))
+                                given.get("materials", args.materials), potentials_of(args))
     settings.update(given)
     return settings
 
@@ -213,12 +246,16 @@ def name_value(value) -> str:
 
 def case_name(settings: dict, defaults: dict) -> str:
     """v<speed>_t<thickness>, then _<variable><value> for every setting that is not the default
-    of its folder's preset and symmetry (e.g. v3_t1_diameter2_edgesfree): two cases of other
-    settings never share a folder."""
+    of its folder's preset and symmetry (e.g. v3_t1_diameter2_edgesfree; a material file by its
+    name without folder and extension, v3_t1_material_fileAl-dense): two cases of other settings
+    never share a folder (two material files of the same name and other contents are told apart
+    by the record's SHA-256, record_mismatch)."""
     name = f"v{fmt(settings['speed_km_s'])}_t{fmt(settings['thickness_mm'])}"
     for key, var, _ in SETTINGS:
-        if key not in ("speed_km_s", "thickness_mm") and not same_setting(settings[key], defaults[key]):
-            name += f"_{var}{name_value(settings[key])}"
+        if key not in ("speed_km_s", "thickness_mm") and not same_value(key, settings[key],
+                                                                         defaults[key]):
+            value = Path(str(settings[key])).stem if key == MATERIAL_FILE else settings[key]
+            name += f"_{var}{name_value(value)}"
     return name
 
 
@@ -299,15 +336,24 @@ def recorded_settings(record: dict) -> dict:
 
 def record_mismatch(case: Case, record: dict) -> str | None:
     """Every setting of the record that differs from the case asked for (None: none), e.g.
-    'diameter_mm 2 instead of 1'; also the material file's content (SHA-256) where both know it."""
+    'diameter_mm 2 instead of 1'; the material file by its content (SHA-256) where both know it,
+    else by its name (its folder is not compared: the repository's potentials/ moves with the
+    checkout)."""
     have = recorded_settings(record)
     why = [f"{key} {shown(have[key])} instead of {shown(want)}"
            for key, want in case.settings.items()
-           if key in have and not same_setting(have[key], want)]
+           if key in have and key != MATERIAL_FILE and not same_setting(have[key], want)]
     recorded_sha = record.get("case", {}).get("material_sha256", "unknown")
-    if "unknown" not in (recorded_sha, case.material_sha256) and recorded_sha != case.material_sha256:
-        why.append(f"material file {record['case'].get('material_file')} of SHA-256 "
-                   f"{recorded_sha[:12]}... instead of {case.material_sha256[:12]}...")
+    if "unknown" not in (recorded_sha, case.material_sha256):
+        if recorded_sha != case.material_sha256:
+            why.append(f"material file {record['case'].get('material_file')} of SHA-256 "
+                       f"{recorded_sha[:12]}... instead of {case.material_sha256[:12]}..."
+                       + (f" ({case.settings[MATERIAL_FILE]})" if MATERIAL_FILE in case.settings
+                          else ""))
+    elif MATERIAL_FILE in have and MATERIAL_FILE in case.settings \
+            and Path(str(have[MATERIAL_FILE])).name != Path(str(case.settings[MATERIAL_FILE])).name:
+        why.append(f"material_file {have[MATERIAL_FILE]} instead of "
+                   f"{case.settings[MATERIAL_FILE]}")
     return "; ".join(why) or None
 
 
@@ -343,7 +389,7 @@ def mismatch(case: Case, info: dict) -> str | None:
     defaults = default_settings(case.speed, case.thickness, "quick", case.symmetry,
                                 case.settings["materials"])
     for key, _, _ in SETTINGS:
-        if key not in MARKER_KEYS and not same_setting(case.settings[key], defaults[key]):
+        if key not in MARKER_KEYS and not same_value(key, case.settings[key], defaults[key]):
             return (f"{key} {shown(case.settings[key])} asked, and impact.done (an old "
                     f"folder without run.json) does not record {key}")
     return None
@@ -437,9 +483,9 @@ def case_folder(root: Path, settings: dict, args) -> tuple[Path, str]:
     """(folder, name) of a case in root: root/<name> (case_name). An old folder of a case with
     non-default settings, made before the names had suffixes, is not looked for: it was made with
     the physics of its time (LEGACY_PHYSICS)."""
-    # the densities' defaults follow the materials asked for, the materials' is the deck's
+    # the material file's default follows the materials asked for, the materials' is the deck's
     defaults = default_settings(settings["speed_km_s"], settings["thickness_mm"], args.resolution,
-                                args.symmetry, settings["materials"])
+                                args.symmetry, settings["materials"], potentials_of(args))
     defaults["materials"] = dict((k, d) for k, _, d in SETTINGS)["materials"]
     name = case_name(settings, defaults)
     return root / name, name
@@ -460,7 +506,7 @@ def folder_case(folder: Path, args) -> tuple[Case, float] | None:
         have = recorded_settings(record)
         settings = default_settings(have.get("speed_km_s", 0.0), have.get("thickness_mm", 0.0),
                                     args.resolution, have.get("symmetry", args.symmetry),
-                                    have.get("materials", args.materials))
+                                    have.get("materials", args.materials), potentials_of(args))
         settings.update(have)
         case = Case(settings, folder, material_sha256=record["case"].get("material_sha256",
                                                                            "unknown"))
@@ -571,6 +617,8 @@ def deck_variables(case: Case, args) -> list[str]:
     values = {"speed": fmt(case.speed), "thickness": fmt(case.thickness),
               "resolution": args.resolution, "potentials": str(POTENTIALS),
               "time": fmt(args.time), "materials": args.materials, "symmetry": case.symmetry,
+              # the file whose SHA-256 the record gets (the deck's default, or --var's)
+              "material_file": str(case.settings[MATERIAL_FILE]),
               # for the run record: what the deck cannot learn itself
               "commit": source_commit(REPO), "plugin_version": plugin_version(),
               "material_sha256": case.material_sha256}
@@ -974,6 +1022,12 @@ def parse_args(argv=None):
         option = RUNNER_VARIABLES[name]
         p.error(f"--var {name}=...: " + (f"use {option}" if option else
                                           "the runner sets it itself"))
+    for name in sorted(set(args.var) & set(FROM_MATERIAL_FILE)):
+        p.error(f"--var {name}=...: the deck takes the densities from the material file's records "
+                f"(--var material_file=..., target_material=..., projectile_material=...)")
+    if args.var.get(MATERIAL_FILE):
+        # the deck runs in the case folder: a relative path is the invocation's
+        args.var[MATERIAL_FILE] = os.path.abspath(args.var[MATERIAL_FILE])
     return args
 
 
@@ -1026,9 +1080,7 @@ def selected_case(root: Path, speed: float, thickness: float, args) -> Case:
     """The case of speed and thickness with this invocation's settings, and its folder."""
     settings = asked_settings(speed, thickness, args)
     folder, name = case_folder(root, settings, args)
-    potentials = Path(args.var.get("potentials", POTENTIALS))
-    return Case(settings, folder, name,
-                file_sha256(potentials / f"Al_{settings['materials']}.sphimpact"))
+    return Case(settings, folder, name, file_sha256(Path(settings[MATERIAL_FILE])))
 
 
 def run_one(case: Case, args, head: str) -> tuple[str, int, float | None]:
