@@ -14,7 +14,8 @@ Geometry (`Geometry`), each value from the first source that has it:
 | z_front, z_rear | the plate's original front (impact side, +z) and rear surfaces (m), atom positions as in compute sph/ejecta | options; the log line `compute <ID> sph/ejecta: ... plate surfaces <z_rear> <z_front>`; max / min z of the type 1 particles of the first frame |
 | axis (x_c, y_c) | the impact axis (a line parallel to z) | option; mean x, y of the type 2 (projectile) particles of the first frame; else of type 1 |
 | r_edge | distance from the axis to the nearest plate edge (m) | first frame, type 1 particles |
-| masses | particle mass per type (kg) | options; log `mass <type> <value>`; reference density x dx^3 (2703 kg/m^3 type 1, 2785 type 2, the deck's) |
+| masses | particle mass per type (kg) | options; the dump's `mass` column; log `mass <type> <value>`; reference density x dx^3 (below); else an error that asks for --mass or --density |
+| densities | reference density rho0 per type (kg/m^3) | option (--density); the run record's `rho1_kg_m3` (type 1), `rho2_kg_m3` (type 2), which the deck takes from the material file; the particle mass / dx^3 (3D); the axisymmetric plate's ring masses / (2 pi r dx^2) of the first frame |
 | particle volume | dx^3, the volume of a particle of the original lattice (= m / rho0) | |
 
 The plate's normal is z and the projectile comes from +z, as in examples/sphere_plate.
@@ -51,10 +52,9 @@ import numpy as np
 
 from analysis.dumpio import DumpFormatError, DumpFrame, read_columns_header, read_frame
 from analysis.lammps_log import ThermoRun, parse_thermo
-from analysis.record import RECORD, RecordError, read_record
+from analysis.record import DENSITY_KEYS, RECORD, RecordError, read_record, record_densities
 from analysis.table import NotMeasured
 
-DEFAULT_DENSITY = {1: 2703.0, 2: 2785.0}       # kg/m^3: A6061-T6 plate, A2024-T3 sphere (deck)
 FRAME_COLUMNS = ["id", "type", "x", "y", "z", "vx", "vy", "vz"]
 FIRST_COLUMNS = ["type", "x", "y", "z", "vz"]
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -249,6 +249,8 @@ class Geometry:
     r_edge: float
     masses: dict[int, float]
     sources: dict[str, str] = field(default_factory=dict)
+    # reference densities rho0 (kg/m^3) per atom type, where known (module docstring)
+    densities: dict[int, float] = field(default_factory=dict)
 
     @property
     def thickness(self) -> float:
@@ -443,8 +445,10 @@ def load_case(path: str | Path | None = None, *, dump: str | Path | None = None,
         what = RECORD if record is not None else "impact.done"
         rz, sources["symmetry"] = True, (f"{what} (symmetry axisymmetric), the r-z plane as "
                                          f"x = r, y = 0, z = axial")
-    # RZ: the axial coordinate and velocity are the dump's y and vy
-    first = read_frame(dump, 0, FIRST_COLUMNS + (["vy"] if rz else []), progress=progress)
+    # RZ: the axial coordinate and velocity are the dump's y and vy; the first frame's ring
+    # masses give the plate's density
+    first = read_frame(dump, 0, FIRST_COLUMNS + (["vy"] if rz else []),
+                       [RZ_MASS_COLUMN] if rz else [], progress=progress)
     names = read_columns_header(dump)
     if rz:
         if RZ_MASS_COLUMN not in names:
@@ -530,9 +534,19 @@ def load_case(path: str | Path | None = None, *, dump: str | Path | None = None,
     mass_table: dict[int, float] = {}
     present = set(np.unique(frame["type"].astype(int)).tolist()) | set(np.unique(ftype).tolist())
     dumped = _dumped_masses(dump, frame) if "mass" in frame.data and not rz else {}
+    # the reference densities: the option's, else the run record's (the material file's)
+    density_table: dict[int, float] = {}
+    for t, rho in record_densities(record).items():
+        density_table[t], sources[f"density {t}"] = rho, f"{RECORD} ({DENSITY_KEYS[t]})"
+    for t, rho in (densities or {}).items():
+        density_table[t], sources[f"density {t}"] = rho, "option"
     if rz:
         sources["masses"] = f"dump ({dump.name}: per-atom ring masses, column {RZ_MASS_COLUMN})"
         present = set()
+        if 1 not in density_table and plate.any():
+            density_table[1] = _ring_density(first, plate, dx)
+            sources["density 1"] = (f"dump ({dump.name}: the plate's ring masses of the first "
+                                    f"frame / (2 pi r dx^2))")
     for t in sorted(present):
         if masses and t in masses:
             mass_table[t], sources[f"mass {t}"] = masses[t], "option"
@@ -541,14 +555,22 @@ def load_case(path: str | Path | None = None, *, dump: str | Path | None = None,
         elif info and t in info.masses:
             mass_table[t], sources[f"mass {t}"] = info.masses[t], f"log ({info.path.name})"
         else:
-            rho = (densities or {}).get(t, DEFAULT_DENSITY.get(t))
+            rho = density_table.get(t)
             if rho is None:
-                raise AnalysisError(f"no mass or density for atom type {t}: give --mass {t}=KG "
-                                    f"or --density {t}=KG_M3")
-            mass_table[t], sources[f"mass {t}"] = rho * dx ** 3, f"{rho:g} kg/m^3 x dx^3"
+                raise AnalysisError(
+                    f"{dump}: no mass or density for atom type {t}: no mass command in the log, "
+                    f"no mass column in the dump and no run record ({RECORD}) with its density "
+                    f"({DENSITY_KEYS.get(t, 'rho<type>_kg_m3')}): give --mass {t}=KG or "
+                    f"--density {t}=KG_M3")
+            mass_table[t], sources[f"mass {t}"] = (rho * dx ** 3,
+                                                    f"{rho:g} kg/m^3 ({sources[f'density {t}']}) "
+                                                    f"x dx^3")
+        if t not in density_table:
+            density_table[t] = mass_table[t] / dx ** 3
+            sources[f"density {t}"] = f"mass {t} / dx^3"
     speed = float(-first["vz"][ball].mean()) if ball.any() else math.nan
     geometry = Geometry(float(dx), float(z_front), float(z_rear), (float(axis[0]), float(axis[1])),
-                        r_edge, mass_table, sources)
+                        r_edge, mass_table, sources, density_table)
     warnings = _frame_warnings(dump, first.timestep, frame)
     for t in sorted(dumped):
         logged = info.masses.get(t) if info else None
@@ -573,6 +595,18 @@ def symmetry_of(case: Case) -> tuple[str, int]:
     if info is None or not info.planes:
         return "none", 1
     return info.symmetry, 1 << len(info.planes)
+
+
+def _ring_density(first: DumpFrame, plate: np.ndarray, dx: float) -> float:
+    """The plate's reference density (kg/m^3) from the axisymmetric model's first frame: its
+    rings' masses 2 pi r rho0 dx^2 (the deck's) at their radii r (the median, kg/m^3)."""
+    r = np.abs(first["x"][plate])
+    mass = first[RZ_MASS_COLUMN][plate]
+    inside = r > 0
+    if not inside.any():
+        raise AnalysisError("the axisymmetric plate has no ring off the axis: its density is not "
+                            "known")
+    return float(np.median(mass[inside] / (2 * math.pi * r[inside] * dx ** 2)))
 
 
 def _dumped_masses(dump: Path, frame: DumpFrame) -> dict[int, float]:

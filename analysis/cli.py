@@ -73,7 +73,7 @@ def _common(parser: argparse.ArgumentParser, case: bool = True) -> None:
                         help="particle mass of an atom type (default: the log's mass commands)")
     parser.add_argument("--density", type=_type_value, action="append", metavar="TYPE=KG_M3",
                         help="reference density of a type, for mass = density x dx^3 "
-                        "(default 1=2703, 2=2785)")
+                        "(default: the run record's, which the deck takes from the material file)")
     parser.add_argument("--class-column", help="ejecta class column (default: c_ej[2] or the "
                         "only c_<ID>[2])")
     parser.add_argument("--reader", choices=("numpy", "mdanalysis"), default="numpy",

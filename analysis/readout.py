@@ -47,7 +47,6 @@ QUANTITIES = {"crater_diameter_mm": "length", "hole_diameter_mm": "length",
               "largest_fragment_mass_mg": "mass"}
 LENGTH_FLOOR_SPACINGS = 0.25         # floor of lengths, in particle spacings
 MASS_FLOOR_PARTICLES = 4             # floor of masses, in plate particles
-PLATE_DENSITY = 2703.0               # kg/m^3 (6061-T6), for the mass floor when the case has none
 # quantities the axisymmetric model does not give -> why (not judged there)
 NEEDS_3D = {"largest_fragment_mass_mg": RZ_FRAGMENTS}
 
@@ -106,13 +105,16 @@ def frame_times(dump: str | Path, log_info=None) -> list[tuple[int, float | None
     return times
 
 
-def floor_of(kind: str, dx_mm: float) -> float:
+def floor_of(kind: str, dx_mm: float, plate_density: float | None = None) -> float:
     """The rule's floor of a quantity kind: a quarter spacing (mm) for a length, four plate
-    particles (mg) for a mass, none for anything else (a speed)."""
+    particles (mg: 4 rho0 dx^3 with the plate's reference density, kg/m^3) for a mass, none for
+    anything else (a speed)."""
     if kind == "length":
         return LENGTH_FLOOR_SPACINGS * dx_mm
     if kind == "mass":
-        return MASS_FLOOR_PARTICLES * PLATE_DENSITY * (dx_mm * 1e-3) ** 3 * MG
+        if plate_density is None:
+            raise ValueError("the floor of a mass needs the plate's reference density (kg/m^3)")
+        return MASS_FLOOR_PARTICLES * plate_density * (dx_mm * 1e-3) ** 3 * MG
     return 0.0
 
 
@@ -195,6 +197,7 @@ def readout(folder: str | Path, window: float = 0.25, relative: float = 0.02,
             value = answers[name]
             series[name].append(float(value) if value is not None else None)
     dx_mm = last.geometry.dx * 1e3
+    plate_density = last.geometry.densities.get(1)      # the case's (analysis.case)
     result = Readout(last.name, t_end * 1e6, window, relative, len(inside))
     judged = QUANTITIES
     if last.axisymmetric:
@@ -203,7 +206,7 @@ def readout(folder: str | Path, window: float = 0.25, relative: float = 0.02,
     # frames that cover less than half the window cannot show that nothing moves over it
     covered = times_us[-1] - times_us[0] >= 0.5 * window * t_end * 1e6 * (1 - 1e-9)
     for name, kind in judged.items():
-        verdict = judge(name, times_us, series[name], relative, floor_of(kind, dx_mm))
+        verdict = judge(name, times_us, series[name], relative, floor_of(kind, dx_mm, plate_density))
         if not covered and verdict.converged:
             verdict.converged = False
             verdict.reason = (f"the frames in the window span {times_us[-1] - times_us[0]:.3g} us, "

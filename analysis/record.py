@@ -16,6 +16,11 @@ before the record, the reference study's (LEGACY, "the reference geometry": a 1 
 literature materials, a square plate with held edges, the impact on the axis); their physics keywords, plate side and material file
 are unknown and not compared.
 
+The reference densities (kg/m^3) of a case are its record's `rho1_kg_m3` (the plate, type 1) and
+`rho2_kg_m3` (the sphere, type 2), which the deck takes from the material file
+(`record_densities`). Answers without a record get the densities of the reference geometry's
+materials, read from the repository's material file (`legacy_density`, with a warning).
+
 A study is used for a case only when the two are alike in the settings its kind compares
 (STUDY_KEYS; doc/analysis.md, section Uncertainty): all of them but those the study varies by
 design (the spacing of a resolution study, the plate of a plate-size or time study, the speed
@@ -36,13 +41,18 @@ NAME_PATTERN = r"v(?P<speed>\d+(?:\.\d*)?)_t(?P<thickness>\d+(?:\.\d*)?)"
 # the settings that decide a case's answers; "model" is 3d (the full, half and quarter models:
 # the analysis reads the last two as the full model they mirror) or rz (axisymmetric)
 IDENTITY = ("speed_km_s", "thickness_mm", "diameter_mm", "materials", "material_sha256",
-            "dx_mm", "side_mm", "plate", "edges", "model", "x0_mm", "y0_mm", "temperature",
+            "plate_material", "projectile_material", "dx_mm", "side_mm", "plate", "edges", "model", "x0_mm", "y0_mm", "temperature",
             "melt", "spall", "softening")
 PHYSICS = ("temperature", "melt", "spall", "softening")
 # what answers without a record are taken to be: the study's geometry, the only one the
 # repository ran before the record
-LEGACY = {"diameter_mm": 1.0, "materials": "literature", "plate": "square", "edges": "held",
+LEGACY = {"diameter_mm": 1.0, "materials": "literature", "plate_material": "Al6061-T6",
+          "projectile_material": "Al2024-T3", "plate": "square", "edges": "held",
           "x0_mm": 0.0, "y0_mm": 0.0}
+# the material files of `materials` (the deck's ${potentials}/Al_${materials}.sphimpact)
+POTENTIALS = Path(__file__).resolve().parents[1] / "potentials"
+# the record's density of each atom type
+DENSITY_KEYS = {1: "rho1_kg_m3", 2: "rho2_kg_m3"}
 UNITS = {"speed_km_s": "km/s", "thickness_mm": "mm", "diameter_mm": "mm", "dx_mm": "mm",
          "side_mm": "mm", "x0_mm": "mm", "y0_mm": "mm"}
 
@@ -87,6 +97,33 @@ def read_record(folder: str | Path) -> dict | None:
         raise RecordError(f"{path}: run record schema_version {version!r}, this analysis reads "
                           f"{SCHEMA_VERSION} and older")
     return record
+
+
+def record_densities(record: dict | None) -> dict[int, float]:
+    """{atom type: reference density, kg/m^3} of a run record: those of DENSITY_KEYS it has as
+    numbers (none without a record)."""
+    case = record.get("case", {}) if isinstance(record, dict) else {}
+    out = {}
+    for atom_type, key in DENSITY_KEYS.items():
+        value = case.get(key)
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and value > 0:
+            out[atom_type] = float(value)
+    return out
+
+
+def legacy_density(atom_type: int) -> float:
+    """The reference density (kg/m^3) of atom type 1 (the plate) or 2 (the sphere) of answers
+    without a run record: that of the reference geometry's record (LEGACY) in its material file
+    (potentials/Al_literature.sphimpact), with a warning that it is assumed."""
+    import warnings
+
+    from analysis.material_file import material_density
+    material = LEGACY["plate_material" if atom_type == 1 else "projectile_material"]
+    path = POTENTIALS / f"Al_{LEGACY['materials']}.sphimpact"
+    warnings.warn(f"answers without a run record ({RECORD}): the density of atom type "
+                  f"{atom_type} is taken as that of the reference geometry's {material} in {path}",
+                  stacklevel=2)
+    return material_density(path, material)
 
 
 def speed_and_thickness(name: str, pattern: str = NAME_PATTERN) -> tuple[float, float]:

@@ -91,7 +91,8 @@ from pathlib import Path
 
 from analysis.case import AnalysisError
 from analysis.readout import floor_of
-from analysis.record import Identity, alike, identity, speed_and_thickness
+from analysis.record import (Identity, alike, identity, legacy_density, record_densities,
+                             speed_and_thickness)
 from analysis.resolution import QUANTITIES, answer_value, model_of, resolution
 from analysis.table import NEEDS_3D
 
@@ -287,9 +288,14 @@ def _edge_bias(name: str, thickness_mm, edges: dict) -> tuple[float | None, str 
 
 
 def _time_floor(name: str, answers: dict) -> float:
-    """The read-out rule's floor (analysis.readout.floor_of) of an answer, by its unit."""
+    """The read-out rule's floor (analysis.readout.floor_of) of an answer, by its unit; a mass's
+    with the plate density of the answers' run record (else the reference geometry's, with a
+    warning: analysis.record.legacy_density)."""
     kind = "length" if name.endswith("_mm") else "mass" if name.endswith("_mg") else "other"
-    return floor_of(kind, answers.get("dx_mm") or 0.0)
+    density = None
+    if kind == "mass":
+        density = record_densities(answers.get("run_record")).get(1) or legacy_density(1)
+    return floor_of(kind, answers.get("dx_mm") or 0.0, density)
 
 
 def window_change(series: list[dict], name: str, window: float = 0.25):

@@ -97,6 +97,10 @@ def test_dump_without_class_column(tmp_path, capsys):
     data = first_frame(6, 3)
     columns = ["id", "type", "x", "y", "z", "vx", "vy", "vz"]
     dump = write_dump(tmp_path / "dump.noclass", [(0, 0.0, data), (5, 1e-8, data)], columns)
+    # a bare dump (no log, no run record): the densities must be given
     assert main(["witness", str(dump)]) == 1
+    assert "give --mass 1=KG or --density 1=KG_M3" in capsys.readouterr().err
+    density = ["--density", "1=2703", "--density", "2=2785"]
+    assert main(["witness", str(dump), *density]) == 1
     assert "no ejecta class column" in capsys.readouterr().err
-    assert main(["crater", str(dump), "--no-plot"]) == 0        # crater works on type 1
+    assert main(["crater", str(dump), "--no-plot", *density]) == 0        # crater works on type 1

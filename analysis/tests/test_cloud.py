@@ -6,7 +6,7 @@ import pytest
 
 from analysis.case import load_case
 from analysis.cloud import debris_cloud, plot_cloud
-from synth_dumps import DX, M1, M2, first_frame, join, lattice_plate, particles, write_dump
+from synth_dumps import DX, M1, M2, RHO, first_frame, join, lattice_plate, particles, write_dump
 
 
 def test_rear_cloud_velocities(tmp_path):
@@ -22,7 +22,7 @@ def test_rear_cloud_velocities(tmp_path):
     x, y, z = lattice_plate(6, 3)
     dump = write_dump(tmp_path / "dump.c", [(0, 0.0, first_frame(6, 3)),
                                             (10, 1e-6, join(particles(x, y, z), *rear, front))])
-    result = debris_cloud(load_case(dump))
+    result = debris_cloud(load_case(dump, densities=RHO))
     # P99 of 1..1000 with linear interpolation: position 0.99 (n - 1) = 989.01 -> 990.01
     assert result.rear.lead == pytest.approx(990.01)
     assert result.rear.fastest == 1000.0
@@ -34,7 +34,7 @@ def test_rear_cloud_velocities(tmp_path):
     assert result.front.lead == pytest.approx(10 + 0.99 * 20)
     summary = result.summary()
     assert summary["rear_leading_edge_velocity_km_s"] == pytest.approx(0.99001)
-    path = plot_cloud(load_case(dump), tmp_path / "cloud.png", max_points=500, result=result)
+    path = plot_cloud(load_case(dump, densities=RHO), tmp_path / "cloud.png", max_points=500, result=result)
     assert path.stat().st_size > 1000
 
 
@@ -42,5 +42,5 @@ def test_empty_cloud_is_nan(tmp_path):
     x, y, z = lattice_plate(6, 3)
     dump = write_dump(tmp_path / "dump.c", [(0, 0.0, first_frame(6, 3)),
                                             (10, 1e-6, particles(x, y, z))])
-    result = debris_cloud(load_case(dump))
+    result = debris_cloud(load_case(dump, densities=RHO))
     assert result.rear.n == 0 and math.isnan(result.rear.lead)

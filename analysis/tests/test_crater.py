@@ -6,13 +6,13 @@ import pytest
 
 from analysis.case import load_case
 from analysis.crater import Profile, find_ridge, measure_crater, plot_crater, second_ridge
-from synth_dumps import (DX, crater_plate, first_frame, join, lattice_plate, particles, rim_layers,
+from synth_dumps import (DX, RHO, crater_plate, first_frame, join, lattice_plate, particles, rim_layers,
                          write_dump)
 
 
 def _case(tmp_path, last, name="dump.crater"):
     dump = write_dump(tmp_path / name, [(0, 0.0, first_frame()), (500, 1e-6, last)])
-    return load_case(dump)
+    return load_case(dump, densities=RHO)          # a bare dump: no log, no run record
 
 
 @pytest.mark.parametrize("ridge_radius", [1.2e-3, 1.27e-3, 1.41e-3])

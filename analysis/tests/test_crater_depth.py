@@ -10,7 +10,7 @@ from analysis.case import load_case
 from analysis.crater import (DEPTH_MEASURED, DEPTH_PERFORATED, DEPTH_TOO_SHALLOW,
                              measure_crater, plot_crater)
 from analysis.table import to_json
-from synth_dumps import (COLUMNS, DX, crater_plate, dished_plate, first_frame, join, particles,
+from synth_dumps import (COLUMNS, DX, RHO, crater_plate, dished_plate, first_frame, join, particles,
                          spherical_cap_plate, write_dump)
 
 SPEED = 5000.0           # impact speed of first_frame (m/s): body_speed 0.25 -> 1250 m/s
@@ -19,7 +19,7 @@ Z_FRONT = -DX
 
 def _case(tmp_path, last, layers=10, name="dump.crater"):
     dump = write_dump(tmp_path / name, [(0, 0.0, first_frame(layers=layers)), (500, 1e-6, last)])
-    return load_case(dump)
+    return load_case(dump, densities=RHO)          # a bare dump: no log, no run record
 
 
 def _floor_disc(radius=0.7e-3):
@@ -221,7 +221,7 @@ def test_intact_floor_depth_leaves_out_a_failed_lining(tmp_path):
     columns = COLUMNS + ["f_damage[1]"]
     dump = write_dump(tmp_path / "dump.lined", [(0, 0.0, first), (500, 1e-6, join(cap, lining))],
                       columns=columns)
-    result = measure_crater(load_case(dump))
+    result = measure_crater(load_case(dump, densities=RHO))
     assert result.depth == pytest.approx(depth - 2 * DX, abs=0.01 * DX)
     assert result.intact_depth_status == DEPTH_MEASURED
     assert result.intact_depth == pytest.approx(depth, abs=0.01 * DX)
@@ -236,7 +236,7 @@ def test_intact_floor_depth_leaves_out_a_failed_lining(tmp_path):
                         (500, 1e-6, {**join(cap, lining),
                                      "f_dmg[1]": join(cap, lining)["f_damage[1]"]})],
                        columns=list(renamed))
-    renamed_case = load_case(dump=dump2, log=log)
+    renamed_case = load_case(dump=dump2, log=log, densities=RHO)
     assert renamed_case.damage_column == "f_dmg[1]"
     assert measure_crater(renamed_case).intact_depth == pytest.approx(depth, abs=0.01 * DX)
 

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from analysis.readout import judge, readout
-from synth_dumps import DX, crater_plate, first_frame, join, particles, write_dump
+from synth_dumps import (DX, crater_plate, first_frame, join, particles, write_dump,
+                         write_run_record)
 
 
 # --- the rule on series ------------------------------------------------------------------
@@ -56,6 +57,7 @@ def _case_dump(tmp_path, ridge_radii_mm, ejecta_counts, times_us):
     folder = tmp_path / "case"
     folder.mkdir()
     write_dump(folder / "dump.case", frames)
+    write_run_record(folder)                     # the densities (2703, 2785 kg/m^3) are its
     return folder
 
 

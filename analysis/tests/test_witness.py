@@ -7,7 +7,7 @@ import pytest
 from analysis.aggregate import aggregate, default_rank
 from analysis.case import load_case
 from analysis.witness import landing_points, plot_scar_map, witness_plate, write_fragments_csv
-from synth_dumps import DX, M1, M2, first_frame, join, lattice_plate, particles, write_dump
+from synth_dumps import DX, M1, M2, RHO, first_frame, join, lattice_plate, particles, write_dump
 
 Z_FRONT, Z_REAR = -DX, -3 * DX          # plate of 3 layers
 D = 0.05
@@ -24,7 +24,7 @@ def _case(tmp_path, ejecta, order=None):
     last = join(particles(x, y, z), *ejecta)
     dump = write_dump(tmp_path / "dump.w", [(0, 0.0, first_frame(10, 3)), (100, 1e-6, last)],
                       order=order)
-    return load_case(dump)
+    return load_case(dump, densities=RHO)          # a bare dump: no log, no run record
 
 
 def test_landing_points_of_straight_lines():
