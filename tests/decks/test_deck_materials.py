@@ -239,3 +239,9 @@ def test_runner_records_the_file_used_and_does_not_reuse_a_case_of_another(tmp_p
     # the densities are not settings: the deck takes them from the file
     rc, text = runner("--dry-run", *common, "--var", "rho1=3000")
     assert rc != 0 and "--var rho1=...: the deck takes the densities from the material file" in text
+
+
+def test_plugin_registers_the_command(tmp_path):
+    result = run_deck("plugin list\n", tmp_path)
+    assert result.returncode == 0 and "command style plugin sph_material" in result.output, \
+        result.output[-2000:]
