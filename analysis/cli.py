@@ -10,6 +10,7 @@
     resolution  one case at several spacings: per answer its extrapolation or spread
     uncertainty a preset's answers with their uncertainty (spacing, plate edges, round-off)
     validate the answers of a run matrix against independent references: doc/validation.md
+    answers  an analysed case's answers, one per line (scripts/demo.sh)
 
 A CASE is a folder with log.lammps and a dump (dump.sphere_plate or the only dump* file), or a
 dump file. Lengths on the command line are in metres (SI, as the deck); results are printed in
@@ -222,6 +223,12 @@ def build_parser() -> argparse.ArgumentParser:
                    "as in --time: the study plate's own edge bias at the last time (the "
                    "repository's doc/data/time20_free; 'none': not counted)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
+    p = sub.add_parser("answers", help="a case's answers, one per line (what scripts/demo.sh "
+                       "prints)",
+                       description="Print the summary answers (analysis/answers.py, SUMMARY) of an "
+                       "analysed case: <case>/analysis/answers.json (scripts/run_matrix.py "
+                       "--analyse), <case>/answers.json or an answers file.")
+    p.add_argument("case", help="case folder or answers file")
     p = sub.add_parser("matrix", help="every case folder of a glob: table and trend plots",
                        description="Analyse every case folder matching the patterns (quote them: "
                        "'runs/v*_t*'); write matrix.csv, matrix.md and the trend plots of crater "
@@ -433,6 +440,14 @@ def _validate(args) -> int:
     return 1 if planar and planar[0] != 0 else 0
 
 
+def _answers(args) -> int:
+    from analysis.answers import summary_lines
+    from analysis.uncertainty import load_case_answers
+    answers, _ = load_case_answers(args.case)
+    print(summary_lines(answers), end="")
+    return 0
+
+
 def _resolution(args) -> int:
     from analysis.resolution import markdown, resolution
     result = resolution(args.folders, tolerance=args.tolerance, preset_dx_mm=args.preset_dx)
@@ -466,6 +481,8 @@ def main(argv=None) -> int:
             return _resolution(args)
         if args.command == "uncertainty":
             return _uncertainty(args)
+        if args.command == "answers":
+            return _answers(args)
         _print(args, COMMANDS[args.command](args))
     except (DumpFormatError, AnalysisError, OSError, ValueError) as err:
         _warn(args.command)

@@ -28,21 +28,15 @@ import math
 import sys
 from pathlib import Path
 
+from analysis.answers import MATRIX, answer
 from analysis.case import load_case
 from analysis.pipeline import Options, analyse
 from analysis.record import NAME_PATTERN, speed_and_thickness  # noqa: F401 (used by others)
 from analysis.table import NotMeasured, write_csv, write_markdown
 
 
-TABLE_COLUMNS = ["case", "speed_km_s", "thickness_mm", "time_us", "crater_diameter_mm",
-                 "crater_diameter_x_mm", "crater_diameter_y_mm", "crater_second_ridge_diameter_mm",
-                 "crater_depth_mm", "crater_depth_status", "crater_intact_depth_mm", "perforated",
-                 "hole_diameter_mm",
-                 "rear_crater_diameter_mm", "rear_bulge_height_mm", "rear_bulge_radius_mm",
-                 "rear_bulge_diameter_mm", "front_ejecta_mass_mg", "rear_ejecta_mass_mg", "log_check_max_rel_diff",
-                 "front_wp_largest_scar_mm", "front_wp_fragments", "rear_wp_largest_scar_mm",
-                 "rear_wp_fragments", "rear_leading_edge_velocity_km_s",
-                 "rear_mean_axial_velocity_km_s", "error"]
+# the case, its speed and thickness (from its run record), the answers (analysis.answers.MATRIX)
+TABLE_COLUMNS = ["case", "speed_km_s", "thickness_mm", *MATRIX, "error"]
 
 
 def case_folders(patterns: list[str]) -> list[Path]:
@@ -121,7 +115,8 @@ def plot_trends(rows: list[dict], out: str | Path) -> list[Path]:
     from analysis.plotting import new_figure, save
     out = Path(out)
     thicknesses = sorted({_num(r["thickness_mm"]) for r in rows})
-    specs = [("crater_diameter.png", "front crater diameter (mm)", [("crater_diameter_mm", "-")]),
+    specs = [("crater_diameter.png", answer("crater_diameter_mm").title(),
+              [("crater_diameter_mm", "-")]),
              ("ejecta_mass.png", "ejecta mass (mg)",
               [("front_ejecta_mass_mg", "-"), ("rear_ejecta_mass_mg", "--")]),
              ("front_scar.png", "largest front scar diameter (mm)",
@@ -149,7 +144,7 @@ def plot_trends(rows: list[dict], out: str | Path) -> list[Path]:
                    if isinstance(r.get(key), NotMeasured)]
         if refused and not ax.get_lines():
             ax.text(0.5, 0.5, refused[0].label, transform=ax.transAxes, ha="center", va="center")
-        ax.set_xlabel("impact speed (km/s)")
+        ax.set_xlabel(answer("impact_speed_km_s").title())
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         if ax.get_legend_handles_labels()[0]:

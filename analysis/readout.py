@@ -34,17 +34,15 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.answers import READOUT, answer
 from analysis.case import RZ_FRAGMENTS, Case, load_case
 from analysis.crater import measure_crater
 from analysis.dumpio import iter_frames
 from analysis.ejecta import ejecta_masses
 
 MG = 1.0e6                           # kg -> mg
-# quantity -> kind (the kind sets the floor)
-QUANTITIES = {"crater_diameter_mm": "length", "hole_diameter_mm": "length",
-              "front_ejecta_mass_mg": "mass", "rear_ejecta_mass_mg": "mass",
-              "front_fast_ejecta_mass_mg": "mass", "rear_fast_ejecta_mass_mg": "mass",
-              "largest_fragment_mass_mg": "mass"}
+# the judged quantities (analysis.answers.READOUT) -> kind (the kind sets the floor)
+QUANTITIES = {name: answer(name).kind for name in READOUT}
 LENGTH_FLOOR_SPACINGS = 0.25         # floor of lengths, in particle spacings
 MASS_FLOOR_PARTICLES = 4             # floor of masses, in plate particles
 # quantities the axisymmetric model does not give -> why (not judged there)

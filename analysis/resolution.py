@@ -39,19 +39,10 @@ from pathlib import Path
 
 from scipy.optimize import brentq
 
+from analysis.answers import STUDY, answer
 from analysis.case import AnalysisError
 from analysis.record import alike, identity
 
-# the study's answers, as analysis/answers.json names them
-QUANTITIES = {
-    "crater_diameter_mm": "front crater diameter (mm)",
-    "hole_diameter_mm": "hole diameter (mm)",
-    "front_ejecta_mass_mg": "front ejecta (mg)",
-    "rear_ejecta_mass_mg": "rear ejecta (mg)",
-    "front_wp_largest_scar_mm": "largest front scar (mm)",
-    "rear_wp_largest_scar_mm": "largest rear scar (mm)",
-    "rear_leading_edge_velocity_km_s": "rear cloud leading edge (km/s)",
-}
 ORDER_BOUNDS = (0.5, 2.0)
 
 
@@ -188,7 +179,7 @@ def resolution(folders: list, tolerance: float = 0.02,
     if len(dx) < 2:
         raise AnalysisError("a resolution study needs at least two spacings")
     quantities = {}
-    for name in QUANTITIES:
+    for name in STUDY:              # the study's answers (analysis.answers)
         values = [answer_value(a, name) for a in answers]
         quantities[name] = asdict(estimate(name, dx, values, tolerance, preset_dx_mm))
     preset = [a for a in answers if preset_dx_mm is not None
@@ -208,7 +199,7 @@ def markdown(result: dict) -> str:
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for name, q in result["quantities"].items():
         by_dx = dict(zip(q["dx_mm"], q["values"]))
-        cells = [QUANTITIES[name]]
+        cells = [answer(name).title("row")]
         cells += [f"{by_dx[d]:.3g}" if by_dx.get(d) is not None else "-" for d in dx]
         if q["method"] == "missing":
             cells += ["-", "-", "missing", "-", "-"]

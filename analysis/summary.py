@@ -15,6 +15,7 @@ import sys
 
 import numpy as np
 
+from analysis.answers import answer
 from analysis.case import axisymmetric_frame, parse_log
 from analysis.dumpio import read_last_frame
 from analysis.lammps_log import read_thermo
@@ -25,7 +26,7 @@ def summarise(log_path: str, dump_path: str | None = None) -> list[tuple[str, st
     if not runs:
         raise ValueError(f"{log_path} has no thermo output")
     thermo = runs[-1]
-    rows = [("simulated time (us)", f"{thermo.last('Time') * 1e6:.3f}"),
+    rows = [(answer("time_us").title(), f"{thermo.last('Time') * 1e6:.3f}"),
             ("steps", f"{int(thermo.last('Step'))}"),
             ("particles", f"{int(thermo.last('Atoms'))}")]
     if "f_sph[3]" in thermo.columns:

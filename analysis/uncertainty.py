@@ -4,7 +4,7 @@
 
 A case is a finished case folder (<case>/analysis/answers.json), a folder with answers.json (the
 quick matrix kept in doc/data/quick_quarter/<case>/) or an answers file. For each answer of the study
-(resolution.QUANTITIES: crater, hole, front and rear ejecta, the largest scar on each witness
+(analysis.answers.STUDY: crater, hole, front and rear ejecta, the largest scar on each witness
 plate, the rear cloud's leading edge) the value q of the preset run gets an estimate f of the
 converged answer and a combined uncertainty U from three measured sources:
 
@@ -89,11 +89,12 @@ import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from analysis.answers import READOUT, STUDY, answer
 from analysis.case import AnalysisError
 from analysis.readout import floor_of
 from analysis.record import (Identity, alike, identity, legacy_density, record_densities,
                              speed_and_thickness)
-from analysis.resolution import QUANTITIES, answer_value, model_of, resolution
+from analysis.resolution import answer_value, model_of, resolution
 from analysis.table import NEEDS_3D
 
 PRESET_PLATE = "side8_held"            # the quick preset's plate
@@ -101,13 +102,6 @@ STUDY_PLATE = "side20_held"            # the study's plate
 # the preset plate's settings, for plate-size studies without a run record (its file's name)
 PRESET_PLATE_SETTINGS = {"side_mm": 8.0, "edges": "held"}
 NO_ALIKE = "no alike study"            # spacing_method of an answer no study may be applied to
-# regression tolerance name -> the answer it covers
-ROUNDOFF = {"crater_diameter_mm": "crater_diameter_mm", "hole_diameter_mm": "hole_diameter_mm",
-            "front_ejecta_mass_mg": "front_ejecta_mass_mg",
-            "rear_ejecta_mass_mg": "rear_ejecta_mass_mg"}
-# read-out quantity names that match the answers
-READOUT = ("crater_diameter_mm", "hole_diameter_mm", "front_ejecta_mass_mg",
-           "rear_ejecta_mass_mg")
 
 
 @dataclass
@@ -196,7 +190,7 @@ def edge_studies(root: str | Path | None) -> dict:
             continue
         a, b = json.loads(preset.read_text()), json.loads(study.read_text())
         biases = {}
-        for name in QUANTITIES:
+        for name in STUDY:
             q, ref = _value(a, name), _value(b, name)
             if q is not None and ref:
                 biases[name] = (q - ref) / ref
@@ -266,7 +260,7 @@ def time_edge_studies(root: str | Path | None, times: dict, skipped: list | None
             raise AnalysisError(f"{root}/{case}: the free-edge and the held runs have no answers "
                                 f"at the same time (the latest both reach: {t_common:.4g} us)")
         biases = {}
-        for name in QUANTITIES:
+        for name in STUDY:
             q, ref = _value(late, name), _value(held, name)
             if q is not None and ref:
                 biases[name] = (q - ref) / ref
@@ -291,7 +285,7 @@ def _time_floor(name: str, answers: dict) -> float:
     """The read-out rule's floor (analysis.readout.floor_of) of an answer, by its unit; a mass's
     with the plate density of the answers' run record (else the reference geometry's, with a
     warning: analysis.record.legacy_density)."""
-    kind = "length" if name.endswith("_mm") else "mass" if name.endswith("_mg") else "other"
+    kind = answer(name).kind
     density = None
     if kind == "mass":
         density = record_densities(answers.get("run_record")).get(1) or legacy_density(1)
@@ -397,8 +391,9 @@ def roundoff_spreads(reference: str | Path | None) -> dict:
     if reference is None:
         return {}
     tolerances = json.loads(Path(reference).read_text())["tolerances"]
-    return {answer: (tolerances[name].get("rel", 0.0) / 3.0, tolerances[name].get("abs", 0.0) / 3.0)
-            for name, answer in ROUNDOFF.items() if name in tolerances}
+    # the regression's tolerances are named after the answers they cover
+    return {name: (tolerances[name].get("rel", 0.0) / 3.0, tolerances[name].get("abs", 0.0) / 3.0)
+            for name in STUDY if name in tolerances}
 
 
 def _value(answers: dict, name: str) -> float | None:
@@ -626,7 +621,7 @@ def uncertainty(cases: list, resolution_root=None, plate_root=None, reference=No
         own = studies[choice.own] if choice.own else None
         time_study = times[choice.time] if choice.time else None
         late = time_study["answers"][-1] if time_study else None
-        refused = {n: r for n, r in (answers.get("needs_3d") or {}).items() if n in QUANTITIES}
+        refused = {n: r for n, r in (answers.get("needs_3d") or {}).items() if n in STUDY}
 
         def one(name):
             if name in refused:
@@ -641,7 +636,7 @@ def uncertainty(cases: list, resolution_root=None, plate_root=None, reference=No
             "model": model,
             "perforated_late": late.get("perforated") if late else None,
             "time_late_us": late.get("time_us") if late else None,
-            "answers": {name: asdict(one(name)) for name in QUANTITIES},
+            "answers": {name: asdict(one(name)) for name in STUDY},
             **({"needs_3d": refused} if refused else {}),
             **({"no_estimate": "; ".join(choice.no_estimate)} if choice.no_estimate else {}),
             **({"studies_not_used": choice.not_used} if choice.not_used else {})}
@@ -662,12 +657,6 @@ def uncertainty(cases: list, resolution_root=None, plate_root=None, reference=No
 def _case_key(case: str):
     match = re.fullmatch(r"v([0-9.]+)_t([0-9.]+)", case)
     return (float(match[2]), float(match[1])) if match else (math.inf, case)
-
-
-SHORT = {"crater_diameter_mm": "crater (mm)", "hole_diameter_mm": "hole (mm)",
-         "front_ejecta_mass_mg": "front ejecta (mg)", "rear_ejecta_mass_mg": "rear ejecta (mg)",
-         "front_wp_largest_scar_mm": "front scar (mm)", "rear_wp_largest_scar_mm": "rear scar (mm)",
-         "rear_leading_edge_velocity_km_s": "rear edge (km/s)"}
 
 
 def _cell(a: dict) -> str:
@@ -694,7 +683,7 @@ def _cell(a: dict) -> str:
 
 def markdown(result: dict) -> str:
     """One row per case: each answer as `preset -> estimate +- U`."""
-    head = ["case", "perforated"] + [SHORT[name] for name in QUANTITIES]
+    head = ["case", "perforated"] + [answer(name).title("column") for name in STUDY]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for case, row in result["cases"].items():
         perforated = {True: "yes", False: "no"}.get(row["perforated"], "-")
@@ -703,7 +692,7 @@ def markdown(result: dict) -> str:
             perforated += f" ({late} @{row['time_late_us']:.3g})"
         cells = [case, perforated]
         cells += [NEEDS_3D if name in row.get("needs_3d", {}) else _cell(row["answers"][name])
-                  for name in QUANTITIES]
+                  for name in STUDY]
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
     lines.append("`q -> f +- U`: the preset's value, the estimate of the converged answer and its "

@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.answers import answer
 from analysis.record import Identity, alike, identity, speed_and_thickness
 from analysis.table import NEEDS_3D
 from analysis.references import ballistic, crater_shape, hole, shock, study
@@ -228,9 +229,8 @@ def ballistic_rows(cases: list[Case]) -> list[dict]:
                "t/t_spall": c.thickness / t_spall,
                "Cour-Palais": REGIME_NAMES[predicted],
                "ours": REGIME_NAMES.get(ours, "unknown"),
-               "hole (mm)": c.get("hole_diameter_mm"),
-               "rear ejecta (mg)": c.get("rear_ejecta_mass_mg"),
-               "rear bulge (mm)": c.get("rear_bulge_height_mm")}
+               **{answer(k).title("column"): c.get(k)
+                  for k in ("hole_diameter_mm", "rear_ejecta_mass_mg", "rear_bulge_height_mm")}}
         if ours is None:
             row["perforation"] = row["detached spall"] = NOT_CHECKED
         else:

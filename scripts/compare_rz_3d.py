@@ -32,21 +32,12 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "doc" / "data"
+sys.path.insert(0, str(REPO))
+from analysis.answers import RZ_VS_3D, answer  # noqa: E402
 
-# (key, label, unit format)
-ANSWERS = [
-    ("crater_diameter_mm", "front crater diameter (mm)", "{:.2f}"),
-    ("crater_second_ridge_diameter_mm", "second ridge diameter (mm)", "{:.2f}"),
-    ("hole_diameter_mm", "hole diameter (mm)", "{:.2f}"),
-    ("crater_depth_mm", "crater depth (mm)", "{:.2f}"),
-    ("crater_intact_depth_mm", "intact-floor depth (mm)", "{:.2f}"),
-    ("front_ejecta_mass_mg", "front ejecta (mg)", "{:.2f}"),
-    ("rear_ejecta_mass_mg", "rear ejecta (mg)", "{:.2f}"),
-    ("front_fast_ejecta_mass_mg", "front ejecta > 0.1 km/s (mg)", "{:.2f}"),
-    ("rear_fast_ejecta_mass_mg", "rear ejecta > 0.1 km/s (mg)", "{:.2f}"),
-    ("rear_leading_edge_velocity_km_s", "debris leading edge (km/s)", "{:.2f}"),
-    ("rear_mean_axial_velocity_km_s", "debris mean axial speed (km/s)", "{:.2f}"),
-]
+# (key, row label, format): the answers of analysis.answers.RZ_VS_3D, two decimals each (the
+# differences are in per cent beside them)
+ANSWERS = [(key, answer(key).title("row"), "{:.2f}") for key in RZ_VS_3D]
 STATUS = {"crater_depth_mm": "crater_depth_status", "crater_intact_depth_mm": "crater_intact_depth_status"}
 FLAG = 0.10          # |relative difference| printed in bold above this
 NOT_STORED = object()

@@ -22,22 +22,5 @@ folder=quick
 /usr/bin/python3 "$repo/scripts/run_matrix.py" --resolution quick --speeds "$speed" \
   --thicknesses "$thickness" --ranks "$nprocs" --symmetry "$symmetry" --out "$build_dir/demo" --analyse
 case_dir=$(ls -d "$build_dir"/demo/"$folder"/v*_t* | grep -E "/v${speed}(\.0)?_t${thickness}(\.0)?$" | head -n 1)
-ANSWERS="$case_dir/analysis/answers.json" /usr/bin/python3 - <<'PY'
-import json, os
-answers = json.load(open(os.environ["ANSWERS"]))
-rows = [("impact speed (km/s)", "impact_speed_km_s"), ("plate thickness (mm)", "thickness_mm"),
-        ("simulated time (us)", "time_us"),
-        ("front crater diameter (mm)", "crater_diameter_mm"), ("perforated", "perforated"),
-        ("hole diameter (mm)", "hole_diameter_mm"),
-        ("front ejecta mass (mg)", "front_ejecta_mass_mg"), ("rear ejecta mass (mg)", "rear_ejecta_mass_mg"),
-        ("largest front witness-plate scar (mm)", "front_wp_largest_scar_mm"),
-        ("largest rear witness-plate scar (mm)", "rear_wp_largest_scar_mm"),
-        ("rear debris leading edge (km/s)", "rear_leading_edge_velocity_km_s"),
-        ("rear debris mean axial velocity (km/s)", "rear_mean_axial_velocity_km_s")]
-for name, key in rows:
-    value = answers.get(key)
-    if isinstance(value, bool):
-        value = "yes" if value else "no"
-    print(f"  {name:<38}  {value:.3g}" if isinstance(value, (int, float)) else f"  {name:<38}  {value}")
-PY
+PYTHONPATH="$repo${PYTHONPATH:+:$PYTHONPATH}" /usr/bin/python3 -m analysis answers "$case_dir"
 echo "demo: analysis and pictures in $case_dir/analysis (debris cloud: $(ls "$case_dir"/analysis/*_cloud.png))"

@@ -14,15 +14,10 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from analysis.answers import TIME_STUDY, answer  # noqa: E402
 from analysis.uncertainty import _case_key, time_judgment, time_studies  # noqa: E402
 
-COLUMNS = [("crater_diameter_mm", "crater (mm)"), ("hole_diameter_mm", "hole (mm)"),
-           ("front_ejecta_mass_mg", "front ejecta (mg)"),
-           ("front_fast_ejecta_mass_mg", "front, > 0.1 km/s (mg)"),
-           ("rear_ejecta_mass_mg", "rear ejecta (mg)"),
-           ("rear_fast_ejecta_mass_mg", "rear, > 0.1 km/s (mg)"),
-           ("front_wp_largest_scar_mm", "front scar (mm)"),
-           ("rear_wp_largest_scar_mm", "rear scar (mm)")]
+COLUMNS = [(name, answer(name).title("column")) for name in TIME_STUDY]
 
 
 def number(value) -> str:
