@@ -13,9 +13,11 @@
     answers  an analysed case's answers, one per line (scripts/demo.sh)
 
 A CASE is a folder with log.lammps and a dump (dump.sphere_plate or the only dump* file), or a
-dump file. Lengths on the command line are in metres (SI, as the deck); results are printed in
-mm, mg and km/s (the unit is in each name). Exit code 0 on success, 1 on an error (missing or
-malformed file, missing column, ...) with a message that names the file, 2 on a usage error.
+dump file. The command line takes lengths in mm, times in us and speeds in km/s, as the results
+are printed (mm, mg, km/s; the unit is in each name); the analysis works in SI (the deck's and
+the dump's units), and `_to_si` converts the length flags once, after parsing. Exit code 0 on
+success, 1 on an error (missing or malformed file, missing column, ...) with a message that names
+the file, 2 on a usage error (also a length that is implausible in mm, e.g. a metre value).
 """
 from __future__ import annotations
 
@@ -28,7 +30,25 @@ from analysis.dumpio import DumpFormatError
 from analysis.table import key_values, to_json, write_markdown
 
 REPO = Path(__file__).resolve().parents[1]
-DESCRIPTION = "Post-processing of sph-impact runs (crater, ejecta, witness plates, debris cloud)."
+DESCRIPTION = ("Post-processing of sph-impact runs (crater, ejecta, witness plates, debris cloud). "
+               "Lengths on the command line are in mm, times in us, speeds in km/s.")
+MM = 1.0e-3          # m per mm: the command line's lengths are mm, the analysis' are m
+KM_S = 1.0e3         # m/s per km/s
+# dest -> (default in the flag's unit, SI per unit) of the flags in mm and km/s; _to_si converts
+# them once, after parsing (times stay in us: analysis.readout.frame_at_time takes us)
+SI_FLAGS: dict[str, tuple[float | None, float]] = {}
+
+
+class UsageError(ValueError):
+    """A value the command line cannot mean (exit code 2, as argparse's usage errors)."""
+
+
+def _length(parser, flag: str, help: str, default: float | None = None, **kwargs) -> None:
+    """A length flag, in mm (metavar MM; its default, in mm, applied by _to_si)."""
+    SI_FLAGS[flag.lstrip("-").replace("-", "_")] = (default, MM)
+    kwargs.setdefault("metavar", "MM")
+    kwargs.setdefault("type", float)
+    parser.add_argument(flag, default=None, help=help, **kwargs)
 
 
 def _type_value(text: str) -> tuple[int, float]:
@@ -63,13 +83,13 @@ def _common(parser: argparse.ArgumentParser, case: bool = True) -> None:
         parser.add_argument("--out", default=".", help="folder for plots and tables (default .)")
         parser.add_argument("--json", action="store_true", help="print the results as JSON")
         parser.add_argument("--no-plot", action="store_true", help="do not write PNG plots")
-    parser.add_argument("--dx", type=float, help="particle spacing, m (default: from the log "
-                        "'lattice sc', else from the first frame)")
-    parser.add_argument("--z-front", type=float, help="original front surface z, m (default: "
-                        "compute sph/ejecta's log line, else the first frame)")
-    parser.add_argument("--z-rear", type=float, help="original rear surface z, m")
-    parser.add_argument("--axis", type=float, nargs=2, metavar=("X", "Y"),
-                        help="impact axis, m (default: the projectile's x, y in the first frame)")
+    _length(parser, "--dx", "particle spacing, mm (default: from the log 'lattice sc', else "
+            "from the first frame)")
+    _length(parser, "--z-front", "original front surface z, mm (default: compute sph/ejecta's "
+            "log line, else the first frame)")
+    _length(parser, "--z-rear", "original rear surface z, mm")
+    _length(parser, "--axis", "impact axis x y, mm (default: the projectile's x, y in the first "
+            "frame)", nargs=2, metavar=("X_MM", "Y_MM"))
     parser.add_argument("--mass", type=_type_value, action="append", metavar="TYPE=KG",
                         help="particle mass of an atom type (default: the log's mass commands)")
     parser.add_argument("--density", type=_type_value, action="append", metavar="TYPE=KG_M3",
@@ -86,9 +106,9 @@ def _common(parser: argparse.ArgumentParser, case: bool = True) -> None:
 
 def _crater_options(parser):
     g = parser.add_argument_group("crater")
-    g.add_argument("--ring-width", type=float, help="radial bin width, m (default dx)")
+    _length(g, "--ring-width", "radial bin width, mm (default dx)")
     g.add_argument("--sectors", type=int, default=16, help="azimuthal sectors per ring (16)")
-    g.add_argument("--slab", type=float, help="half-width of the cross-section slab, m (dx)")
+    _length(g, "--slab", "half-width of the cross-section slab, mm (default dx)")
     g.add_argument("--material", choices=("plate", "body"), default="plate",
                    help="target particles: plate material of the target body (default) or the "
                    "whole target body")
@@ -106,30 +126,30 @@ def _speed(text: str) -> float:
 
 
 def _ejecta_options(parser):
-    parser.add_argument("--fast-speed", type=_speed, default=0.1, metavar="KM_S",
+    SI_FLAGS["fast_speed"] = (0.1, KM_S)
+    parser.add_argument("--fast-speed", type=_speed, default=None, metavar="KM_S",
                         help="the ejecta's fast part: particles faster than this, km/s (0.1)")
 
 
 def _witness_options(parser):
     g = parser.add_argument_group("witness plates")
-    g.add_argument("--distance", type=float, default=0.05,
-                   help="distance of the witness plates from the target surfaces, m (0.05)")
-    g.add_argument("--radius", type=float, default=0.005,
-                   help="aggregation radius of landing points into fragments, m (0.005)")
+    _length(g, "--distance", "distance of the witness plates from the target surfaces, mm "
+            "(50)", default=50.0)
+    _length(g, "--radius", "aggregation radius of landing points into fragments, mm (5)",
+            default=5.0)
     g.add_argument("--scar-factor", type=float, default=2.0,
                    help="scar diameter / fragment diameter (2)")
     g.add_argument("--clustering", choices=("disk", "fof"), default="disk",
                    help="aggregation rule: disk (the study's circles, default) or fof")
-    g.add_argument("--plate-size", type=float,
-                   help="side of the square witness plates, m (default: unbounded)")
+    _length(g, "--plate-size", "side of the square witness plates, mm (default: unbounded)")
 
 
 def _cloud_options(parser):
     g = parser.add_argument_group("debris cloud")
     g.add_argument("--percentile", type=_percentile, default=99.0,
                    help="percentile of the axial velocity taken as the leading edge (99)")
-    g.add_argument("--cloud-slab", type=float,
-                   help="plot only the slab |y - y_c| < this, m (default: all particles)")
+    _length(g, "--cloud-slab", "plot only the slab |y - y_c| < this, mm (default: all "
+            "particles)")
     g.add_argument("--max-points", type=int, default=300000, help="particles drawn at most")
 
 
@@ -188,8 +208,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("folders", nargs="+", help="case folders (or answers.json files)")
     p.add_argument("--tolerance", type=float, default=0.02,
                    help="largest relative change of the last refinement called converged (0.02)")
-    p.add_argument("--preset-dx", type=float, default=0.125,
-                   help="spacing (mm) whose bias is reported (0.125, the quick preset)")
+    p.add_argument("--preset-dx", type=float, default=0.125, metavar="MM",
+                   help="spacing, mm, whose bias is reported (0.125, the quick preset)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("uncertainty", help="a preset's answers with their uncertainty: spacing, "
                        "plate edges, round-off",
@@ -209,8 +229,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--reference", default=str(REPO / "tests" / "regression" / "quick_reference.json"),
                    help="regression tolerances, 3 x the measured round-off spread "
                    "(tests/regression/quick_reference.json)")
-    p.add_argument("--preset-dx", type=float, default=0.125,
-                   help="the preset's spacing (mm) in the resolution study (0.125, quick)")
+    p.add_argument("--preset-dx", type=float, default=0.125, metavar="MM",
+                   help="the preset's spacing, mm, in the resolution study (0.125, quick)")
     p.add_argument("--time", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
                    help="read-out time study: <case>/<name>.json answers of one run at several "
                    "times (`analysis all --time T --json`) and <case>/readout.json, its judgment "
@@ -263,6 +283,66 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _to_si(args) -> None:
+    """The flags in mm and km/s in m and m/s, the analysis' units, once: every later use of args
+    is SI. args.given_mm keeps the lengths given (mm), for the plausibility checks' messages."""
+    args.given_mm = {}
+    for dest, (default, factor) in SI_FLAGS.items():
+        if not hasattr(args, dest):
+            continue
+        value = getattr(args, dest)
+        if value is not None and factor == MM:
+            args.given_mm[dest] = value
+        if value is None:
+            value = default
+        if value is not None:
+            value = [v * factor for v in value] if isinstance(value, list) else value * factor
+        setattr(args, dest, value)
+
+
+def _flag(dest: str) -> str:
+    return "--" + dest.replace("_", "-")
+
+
+def check_lengths(given_mm: dict, case) -> None:
+    """UsageError for a length flag whose value cannot be meant in mm: what a value in metres
+    gives (0.05 for 50 mm is 1000 times too small), where the case shows it safely:
+
+    * --dx: more than 10000 spacings across the plate's half-width (the study's finest model has
+      400), or a plate's front below its rear (--z-front, --z-rear);
+    * --ring-width, --slab, --cloud-slab: below a hundredth of the spacing;
+    * --distance, --plate-size: below the plate's thickness (a witness plate closer than that, or
+      smaller).
+
+    --axis, --radius and a surface given alone are not checked: a position near the axis or a
+    small aggregation radius may be meant."""
+    g = case.geometry
+    dx_mm, thickness_mm, half_mm = g.dx / MM, g.thickness / MM, g.r_edge / MM
+    why = []
+    if "dx" in given_mm and half_mm > 1.0e4 * given_mm["dx"]:
+        why.append(f"--dx {given_mm['dx']:g} mm makes the plate, {half_mm:.3g} mm from the axis "
+                   f"to its edge, {half_mm / given_mm['dx']:.3g} spacings wide there")
+    if ("z_front" in given_mm or "z_rear" in given_mm) and g.z_front < g.z_rear:
+        why.append(f"the plate's front, z = {g.z_front / MM:g} mm, is below its rear, z = "
+                   f"{g.z_rear / MM:g} mm (--z-front, --z-rear)")
+    for dest in ("ring_width", "slab", "cloud_slab"):
+        if dest in given_mm and given_mm[dest] < 0.01 * dx_mm:
+            why.append(f"{_flag(dest)} {given_mm[dest]:g} mm is less than a hundredth of the "
+                       f"particle spacing ({dx_mm:.4g} mm)")
+    for dest in ("distance", "plate_size"):
+        if dest in given_mm and given_mm[dest] < thickness_mm:
+            why.append(f"{_flag(dest)} {given_mm[dest]:g} mm is less than the plate's thickness "
+                       f"({thickness_mm:.4g} mm)")
+    if why:
+        raise UsageError("; ".join(why) + ": lengths on the command line are in mm (a value in "
+                         "metres is 1000 times too small: the witness plates' 0.05 m is "
+                         "--distance 50)")
+
+
+def _check(args, case) -> None:
+    check_lengths(getattr(args, "given_mm", {}), case)
+
+
 def _load_options(args) -> dict:
     return {"dx": args.dx, "z_front": args.z_front, "z_rear": args.z_rear,
             "axis": tuple(args.axis) if args.axis else None,
@@ -291,6 +371,7 @@ def _load(args):
     case = load_case(args.case, dump=args.dump, log=args.log, index=_frame_index(args),
                      progress=args.progress, **_load_options(args))
     _LOADED.append(case)
+    _check(args, case)
     return case
 
 
@@ -315,7 +396,7 @@ def _pipeline_options(args):
                             "method": a("clustering", "disk"), "plate_size": a("plate_size")},
                    cloud={"percentile": a("percentile", 99.0)},
                    cloud_plot={"slab": a("cloud_slab"), "max_points": a("max_points", 300000)},
-                   fast_speed=a("fast_speed", 0.1) * 1e3,
+                   fast_speed=a("fast_speed", 0.1 * KM_S),
                    plots=not a("no_plot", False))
 
 
@@ -341,7 +422,7 @@ def _ejecta(args) -> dict:
     from analysis.ejecta import cross_check, ejecta_masses
     from analysis.pipeline import add_reasons
     case = _load(args)
-    result = ejecta_masses(case, args.fast_speed * 1e3)
+    result = ejecta_masses(case, args.fast_speed)
     summary = add_reasons({"case": case.name, **result.summary()})
     if not args.no_check:
         if case.log_info is None:
@@ -404,7 +485,13 @@ def _all(args) -> dict:
 
 
 def _matrix(args) -> int:
-    from analysis.matrix import NAME_PATTERN, run_matrix
+    from analysis.matrix import NAME_PATTERN, case_folders, run_matrix
+    if args.given_mm:
+        # the lengths given are checked once, on the first case, before the matrix runs
+        folders = case_folders(args.patterns)
+        if folders:
+            _check(args, load_case(folders[0], index=0, progress=args.progress,
+                                   **_load_options(args)))
     rows, failures = run_matrix(args.patterns, args.out, args.name_pattern or NAME_PATTERN,
                                 _pipeline_options(args), _load_options(args), args.progress)
     print(f"{len(rows)} case(s), {failures} failed: {Path(args.out) / 'matrix.csv'}, "
@@ -472,6 +559,7 @@ COMMANDS = {"crater": _crater, "ejecta": _ejecta, "witness": _witness, "cloud": 
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    _to_si(args)
     try:
         if args.command == "matrix":
             return _matrix(args)
@@ -487,6 +575,6 @@ def main(argv=None) -> int:
     except (DumpFormatError, AnalysisError, OSError, ValueError) as err:
         _warn(args.command)
         print(f"analysis {args.command}: error: {err}", file=sys.stderr)
-        return 1
+        return 2 if isinstance(err, UsageError) else 1
     _warn(args.command)
     return 0

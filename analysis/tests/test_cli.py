@@ -60,7 +60,7 @@ def test_ejecta_with_check(case, tmp_path, capsys):
 
 
 def test_witness_and_cloud_and_all(case, tmp_path, capsys):
-    assert main(["witness", str(case), "--out", str(tmp_path), "--radius", "0.004",
+    assert main(["witness", str(case), "--out", str(tmp_path), "--radius", "4",
                  "--clustering", "fof", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert result["front_wp_fragments"] == 1 and result["front_wp_particles"] == 6
@@ -104,3 +104,72 @@ def test_dump_without_class_column(tmp_path, capsys):
     assert main(["witness", str(dump), *density]) == 1
     assert "no ejecta class column" in capsys.readouterr().err
     assert main(["crater", str(dump), "--no-plot", *density]) == 0        # crater works on type 1
+
+
+# --- units: lengths in mm, converted to SI once ----------------------------------------------
+
+@pytest.fixture(scope="module")
+def oblique(tmp_path_factory):
+    """The crater case with front ejecta flying off at 200 m/s sideways and 800 m/s up: where
+    they land on a witness plate moves with its distance (x = 0.25 D)."""
+    folder = tmp_path_factory.mktemp("oblique") / "v5_t1"
+    folder.mkdir()
+    last = crater_plate(1.2e-3, half=20, layers=5, bowl_radius=0.8e-3, bowl_depth=0.3e-3)
+    front = particles(np.arange(6) * DX, np.zeros(6), np.full(6, 1e-3), cls=1,
+                      v=(200.0, 0, 800.0))
+    write_dump(folder / "dump.sphere_plate", [(0, 0.0, first_frame(20, 5)),
+                                              (200, 1e-6, join(last, front))])
+    write_log(folder / "log.lammps", 200, {"c_ej[2]": 6 * M1, "c_ej[4]": 0.0},
+              surfaces=(-5 * DX, -DX))
+    return folder
+
+
+def test_witness_lengths_are_mm(oblique, tmp_path, capsys):
+    """--distance 30 --radius 4 (mm) is the Python API's distance=0.03, radius=0.004 (m); the
+    default --distance is the study's 50 mm."""
+    from analysis.case import load_case
+    from analysis.witness import witness_plate
+    case = load_case(oblique)
+    for argv, distance, radius in ((["--distance", "30", "--radius", "4"], 0.03, 0.004),
+                                   ([], 0.05, 0.005)):
+        assert main(["witness", str(oblique), "--out", str(tmp_path), "--no-plot", "--json",
+                     *argv]) == 0
+        result = json.loads(capsys.readouterr().out)
+        expected = witness_plate(case, "front", distance=distance, radius=radius).summary()
+        assert result["front_wp_largest_scar_x_mm"] == pytest.approx(
+            expected["front_wp_largest_scar_x_mm"], rel=1e-12)
+        assert result["front_wp_largest_scar_x_mm"] == pytest.approx(0.25 * distance * 1e3,
+                                                                     abs=1.0)
+
+
+def test_crater_lengths_are_mm(case, capsys):
+    """--dx 0.1 and --ring-width 0.1 (mm) are the case's own spacing (the log's 1e-4 m)."""
+    assert main(["crater", str(case), "--no-plot", "--json"]) == 0
+    default = json.loads(capsys.readouterr().out)
+    assert main(["crater", str(case), "--no-plot", "--json", "--dx", "0.1", "--ring-width", "0.1",
+                 "--slab", "0.1"]) == 0
+    given = json.loads(capsys.readouterr().out)
+    assert given["crater_diameter_mm"] == pytest.approx(default["crater_diameter_mm"], rel=1e-12)
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["witness", "--distance", "0.05"], "--distance 0.05 mm"),
+    (["witness", "--plate-size", "0.2"], "--plate-size 0.2 mm"),
+    (["crater", "--dx", "0.0001"], "--dx 0.0001 mm"),
+    (["crater", "--slab", "1e-4"], "--slab 0.0001 mm"),
+    (["cloud", "--cloud-slab", "1e-4"], "--cloud-slab 0.0001 mm"),
+    (["crater", "--z-rear", "-0.0005"], "--z-front, --z-rear"),
+])
+def test_a_metre_value_is_a_usage_error_that_says_mm(case, tmp_path, capsys, argv, flag):
+    command, *flags = argv
+    assert main([command, str(case), "--out", str(tmp_path), "--no-plot", *flags]) == 2
+    err = capsys.readouterr().err
+    assert f"analysis {command}: error:" in err and flag in err
+    assert "lengths on the command line are in mm" in err
+
+
+def test_matrix_checks_the_lengths_before_it_runs(case, tmp_path, capsys):
+    assert main(["matrix", str(case.parent / "v*"), "--out", str(tmp_path / "m"), "--no-plot",
+                 "--distance", "0.05"]) == 2
+    assert "--distance 0.05 mm" in capsys.readouterr().err
+    assert not (tmp_path / "m" / "matrix.csv").exists()
