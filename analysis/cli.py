@@ -43,6 +43,23 @@ class UsageError(ValueError):
     """A value the command line cannot mean (exit code 2, as argparse's usage errors)."""
 
 
+class _Renamed(argparse.Action):
+    """An old spelling of a renamed flag: a usage error that names the new one."""
+
+    def __init__(self, option_strings, dest, use: str = "", **kwargs):
+        kwargs.update(nargs="?", default=argparse.SUPPRESS, help=argparse.SUPPRESS)
+        super().__init__(option_strings, dest, **kwargs)
+        self.use = use
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser.error(f"{option_string} has been renamed: use {self.use}")
+
+
+def _renamed(parser, old: str, use: str) -> None:
+    """`old` errors with 'use <use>' (e.g. '--at US (the frame's simulated time)')."""
+    parser.add_argument(old, action=_Renamed, use=use, dest="renamed_" + old.strip("-"))
+
+
 def _length(parser, flag: str, help: str, default: float | None = None, **kwargs) -> None:
     """A length flag, in mm (metavar MM; its default, in mm, applied by _to_si)."""
     SI_FLAGS[flag.lstrip("-").replace("-", "_")] = (default, MM)
@@ -77,9 +94,10 @@ def _common(parser: argparse.ArgumentParser, case: bool = True) -> None:
         parser.add_argument("--log", help="LAMMPS log file (default: log.lammps of the case)")
         parser.add_argument("--frame", type=int, default=-1,
                             help="frame to analyse: 0 first, -1 last (default), -2 ...")
-        parser.add_argument("--time", type=float, metavar="US",
+        parser.add_argument("--at", type=float, metavar="US",
                             help="analyse the frame nearest this simulated time, us (instead of "
                             "--frame; an error when no frame lies within 2 %% of it)")
+        _renamed(parser, "--time", "--at US (the simulated time of the frame to analyse)")
         parser.add_argument("--out", default=".", help="folder for plots and tables (default .)")
         parser.add_argument("--json", action="store_true", help="print the results as JSON")
         parser.add_argument("--no-plot", action="store_true", help="do not write PNG plots")
@@ -222,26 +240,30 @@ def build_parser() -> argparse.ArgumentParser:
                        "the answers' run records, but those the study varies): otherwise 'no "
                        "estimate', with the reason.")
     p.add_argument("cases", nargs="+", help="case folders or answers files of one preset")
-    p.add_argument("--resolution", default=str(REPO / "doc" / "data" / "resolution"),
-                   help="resolution study: <case>/dx<dx>.json (the repository's doc/data/resolution)")
-    p.add_argument("--plate", default=str(REPO / "doc" / "data" / "plate"),
+    p.add_argument("--resolution-study", default=str(REPO / "doc" / "data" / "resolution"),
+                   metavar="DIR", help="resolution study: <case>/dx<dx>.json (the repository's "
+                   "doc/data/resolution)")
+    p.add_argument("--plate-study", default=str(REPO / "doc" / "data" / "plate"), metavar="DIR",
                    help="plate-size study: <case>/side<side>_<held|free>.json (doc/data/plate)")
     p.add_argument("--reference", default=str(REPO / "tests" / "regression" / "quick_reference.json"),
                    help="regression tolerances, 3 x the measured round-off spread "
                    "(tests/regression/quick_reference.json)")
     p.add_argument("--preset-dx", type=float, default=0.125, metavar="MM",
                    help="the preset's spacing, mm, in the resolution study (0.125, quick)")
-    p.add_argument("--time", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
+    p.add_argument("--time-study", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
                    help="read-out time study: <case>/<name>.json answers of one run at several "
-                   "times (`analysis all --time T --json`) and <case>/readout.json, its judgment "
+                   "times (`analysis all --at T --json`) and <case>/readout.json, its judgment "
                    "at the last; carries each studied case's answers to that time (the "
                    "repository's doc/data/time20; DIR,DIR,...: several, a case in more than one "
                    "takes the one that ran longest; 'none': the answers at the preset's read-out "
                    "time)")
     p.add_argument("--time-edges", default=str(REPO / "doc" / "data" / "time20_free"),
                    metavar="DIR", help="free-edge runs of time-study cases, <case>/<name>.json "
-                   "as in --time: the study plate's own edge bias at the last time (the "
+                   "as in --time-study: the study plate's own edge bias at the last time (the "
                    "repository's doc/data/time20_free; 'none': not counted)")
+    _renamed(p, "--resolution", "--resolution-study DIR (the resolution study's folder)")
+    _renamed(p, "--plate", "--plate-study DIR (the plate-size study's folder)")
+    _renamed(p, "--time", "--time-study DIR (the read-out time study's folder)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p = sub.add_parser("answers", help="a case's answers, one per line (what scripts/demo.sh "
                        "prints)",
@@ -273,10 +295,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resolution", default="quick", help="preset subfolder (default quick)")
     p.add_argument("--out", default="doc/validation.md", help="report (default doc/validation.md)")
     p.add_argument("--images", default="doc/images", help="folder of the plots (doc/images)")
-    p.add_argument("--late", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
+    p.add_argument("--time-study", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
                    help="read-out time study (<DIR>/<case>/t<T>us.json): its last answers get "
                    "section 7, the same comparisons read later (the repository's "
                    "doc/data/time20; 'none': no section)")
+    _renamed(p, "--late", "--time-study DIR (the read-out time study's folder)")
     p.add_argument("--planar", action="store_true",
                    help="also run the planar deck tests of tests/decks (bin/sph-lmp and a built "
                    "plugin needed; a few minutes on one core) and report their measured values")
@@ -355,16 +378,16 @@ _LOADED = []    # the cases of this command, for their warnings
 
 
 def _frame_index(args) -> int:
-    """--frame, or the frame nearest --time."""
-    if getattr(args, "time", None) is None:
+    """--frame, or the frame nearest --at."""
+    if getattr(args, "at", None) is None:
         return args.frame
     if args.frame != -1:
-        raise ValueError(f"--frame {args.frame} and --time {args.time:g}: give one of them")
+        raise ValueError(f"--frame {args.frame} and --at {args.at:g}: give one of them")
     from analysis.case import find_case_files, parse_log
     from analysis.readout import frame_at_time, frame_times
     dump, log = find_case_files(args.case)
     dump, log = Path(args.dump or dump), args.log or log
-    return frame_at_time(frame_times(dump, parse_log(log) if log else None), args.time)
+    return frame_at_time(frame_times(dump, parse_log(log) if log else None), args.at)
 
 
 def _load(args):
@@ -522,7 +545,7 @@ def _validate(args) -> int:
     if args.planar:
         planar = run_planar_decks(Path(__file__).resolve().parents[1])
     out = write_report(args.matrix_dir, args.out, args.images, args.resolution, planar,
-                       None if args.late == "none" else args.late)
+                       None if args.time_study == "none" else args.time_study)
     print(f"validation report {out}, plots {Path(args.images) / 'validation_*.png'}")
     return 1 if planar and planar[0] != 0 else 0
 
@@ -544,8 +567,8 @@ def _resolution(args) -> int:
 
 def _uncertainty(args) -> int:
     from analysis.uncertainty import markdown, uncertainty
-    result = uncertainty(args.cases, args.resolution, args.plate, args.reference, args.preset_dx,
-                         None if args.time == "none" else args.time,
+    result = uncertainty(args.cases, args.resolution_study, args.plate_study, args.reference,
+                         args.preset_dx, None if args.time_study == "none" else args.time_study,
                          None if args.time_edges == "none" else args.time_edges)
     for text in result.get("notes", []):
         print(f"analysis uncertainty: note: {text}", file=sys.stderr)

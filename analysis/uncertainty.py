@@ -1,6 +1,7 @@
 """The uncertainty of a preset's answers: particle spacing, plate edges and round-off.
 
-    python3 -m analysis uncertainty <cases> [--resolution DIR] [--plate DIR] [--reference FILE]
+    python3 -m analysis uncertainty <cases> [--resolution-study DIR] [--plate-study DIR]
+        [--reference FILE] [--time-study DIR[,DIR...]] [--time-edges DIR]
 
 A case is a finished case folder (<case>/analysis/answers.json), a folder with answers.json (the
 quick matrix kept in doc/data/quick_quarter/<case>/) or an answers file. For each answer of the study
@@ -33,8 +34,8 @@ not negative, so the interval f +- U is cut at 0 (`low`). An answer the preset d
 (no hole: not perforated) and an answer that is 0 (no rear ejecta) keep the estimate 0, unless the
 resolution study of that case found otherwise: a relative bias says nothing about them.
 
-**Read-out time** (the time study, one folder per case under --time DIR with the answers of one
-run of the case at several times, any <name>.json from `analysis all --time T --json`, and the
+**Read-out time** (the time study, one folder per case under --time-study DIR with the answers of
+one run of the case at several times, any <name>.json from `analysis all --at T --json`, and the
 read-out rule's judgment at its last time, readout.json). With q_late that run's answer at its
 last time t_end (on the study's plate), f is carried to t_end: the answer there is q_late with
 the spacing correction the preset needed at its own time, which is not measured at t_end (the
@@ -58,7 +59,7 @@ thickness (of all of them when none has it), adds a fourth part |e_t| f_t to U_t
 longer than the free one, e_t is measured at the free run's last time and carried. (The preset
 plate's edge bias e of the preset's time stays inside U / f, the second part.)
 
---time may name several time studies (DIR,DIR,...): a case in more than one takes the one that
+--time-study may name several time studies (DIR,DIR,...): a case in more than one takes the one that
 ran longest (doc/data/time20 to 12 us and doc/data/time20_cap18 to 18 us).
 
 **Alike** (analysis.record, STUDY_KEYS): a study counts for a case only when the two share the
@@ -296,7 +297,7 @@ def window_change(series: list[dict], name: str, window: float = 0.25):
     """(largest |q(t) - q(t_end)|, slope per us) of an answer over the answers files inside the
     read-out window of a time study ordered by time; (None, None) with fewer than two files there
     or a file without the answer. A file counts from the window's start less the 2 % that
-    `analysis all --time` allows between the time asked for and the frame's."""
+    `analysis all --at` allows between the time asked for and the frame's."""
     t_end = series[-1]["time_us"]
     inside = [a for a in series if a.get("time_us", -1) >= (1 - window) * t_end * 0.98]
     values = [_value(a, name) for a in inside]

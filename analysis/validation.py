@@ -32,7 +32,7 @@ from analysis.references import ballistic, crater_shape, hole, shock, study
 from analysis.references.materials import (A2024_T3, A6061_T6, PROJECTILE_DIAMETER_MM,
                                            STEINBERG_2024, STEINBERG_6061_T6)
 
-# the repository's read-out time study, the default of `validate --late`
+# the repository's read-out time study, the default of `validate --time-study`
 DEFAULT_LATE = Path(__file__).resolve().parents[1] / "doc" / "data" / "time20"
 
 HAND_BEGIN = "<!-- hand-written: begin (kept as it is by python3 -m analysis validate) -->"
@@ -145,7 +145,7 @@ def late_partners(late: list[Case], cases: list[Case]) -> dict[str, str]:
 
 def read_late_cases(time_dir: str | Path) -> list[Case]:
     """The last answers of each read-out time study in time_dir (`<case>/t<T>us.json`, written by
-    `python3 -m analysis all <case> --time T --json`; doc/results_3d.md, section Read-out
+    `python3 -m analysis all <case> --at T --json`; doc/results_3d.md, section Read-out
     time), as cases: the answers read at the latest time each case was run to."""
     from analysis.uncertainty import time_studies
     cases = [_named_case(name, found["answers"][-1])
@@ -737,8 +737,8 @@ def hand_written_part(path: Path) -> str:
 def _late_flag(late_dir) -> str:
     """How the report's command line names its read-out time study ('' for the default)."""
     if late_dir is None:
-        return " --late none"
-    return "" if Path(late_dir).resolve() == DEFAULT_LATE else f" --late {late_dir}"
+        return " --time-study none"
+    return "" if Path(late_dir).resolve() == DEFAULT_LATE else f" --time-study {late_dir}"
 
 
 def _display(path) -> str:

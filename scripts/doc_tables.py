@@ -8,10 +8,10 @@ Each table sits between a marker `<!-- table: NAME -->` and the next `<!-- end t
 
 * `time study`: `scripts/time_study_table.py` (the read-out time study on the 20 mm plate,
   doc/data/time20);
-* `time`: `python3 -m analysis uncertainty doc/data/quick_quarter/v*_t* --time
+* `time`: `python3 -m analysis uncertainty doc/data/quick_quarter/v*_t* --time-study
   doc/data/time20,doc/data/time20_cap18` (the 15 cases carried to the time study's read-out
   time: 12 us, or 18 us where the longer run was made);
-* `4us`: the same with `--time none` (every case at the preset's 4 us).
+* `4us`: the same with `--time-study none` (every case at the preset's 4 us).
 
 The table rows come first, then the legend lines of the command's output, one paragraph each.
 Run it after adding cases to doc/data/time20, time20_cap18 or quick_quarter, or after changing
@@ -44,8 +44,8 @@ def uncertainty_table(extra: list[str]) -> str:
 
 def tables() -> dict[str, str]:
     return {"time study": _run(["scripts/time_study_table.py"]),
-            "time": uncertainty_table(["--time", "doc/data/time20,doc/data/time20_cap18"]),
-            "4us": uncertainty_table(["--time", "none"])}
+            "time": uncertainty_table(["--time-study", "doc/data/time20,doc/data/time20_cap18"]),
+            "4us": uncertainty_table(["--time-study", "none"])}
 
 
 def replace(text: str, name: str, body: str) -> str:

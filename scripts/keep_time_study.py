@@ -6,7 +6,7 @@
 
 For every finished case folder v*_t* of the matrix folder (an impact.done, and the runner's last
 read-out converged or at --cap: a case still being extended is left alone), writes
-<kept folder>/<case>/t<T>us.json (`python3 -m analysis all <case> --time T --json --no-plot`) for
+<kept folder>/<case>/t<T>us.json (`python3 -m analysis all <case> --at T --json --no-plot`) for
 each time T the case reached (default: the read-out rule's steps 4, 6, 9, 13.5, 20.25, 30 us and
 the case's last time), and readout.json (`python3 -m analysis readout <case> --json`), the layout
 that scripts/time_study_table.py and `python3 -m analysis uncertainty --time-study` read.
@@ -70,7 +70,7 @@ def main() -> None:
             print(f"{case.name}: kept already at {end:g} us", file=sys.stderr)
             continue
         for t in sorted({t for t in times if t <= end * 1.02} | {round(end, 2)}):
-            answers = analysis("all", str(case), "--time", f"{t:g}", "--json", "--no-plot",
+            answers = analysis("all", str(case), "--at", f"{t:g}", "--json", "--no-plot",
                                "--out", str(case / "analysis" / f"t{t:g}"))
             (out / f"t{t:g}us.json").write_text(json.dumps(answers, indent=1) + "\n")
         readout = analysis("readout", str(case), "--json")

@@ -4,7 +4,7 @@
     /usr/bin/python3 scripts/time_study_table.py [doc/data/time20]
 
 Reads, per case folder, the answers at several times (`<name>.json` from `python3 -m analysis all
-<case> --time T --json`) and the read-out rule's judgment at the last time (`readout.json`, from
+<case> --at T --json`) and the read-out rule's judgment at the last time (`readout.json`, from
 `python3 -m analysis readout <case> --json`). Each cell is `value at the first time -> value at
 the last`, with `*` where the rule finds the quantity still moving over its window at the last
 time (its trend per us in brackets); for the answers the rule does not judge (the scars), the

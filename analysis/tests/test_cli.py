@@ -173,3 +173,21 @@ def test_matrix_checks_the_lengths_before_it_runs(case, tmp_path, capsys):
                  "--distance", "0.05"]) == 2
     assert "--distance 0.05 mm" in capsys.readouterr().err
     assert not (tmp_path / "m" / "matrix.csv").exists()
+
+
+# --- one flag name per concept: the old spellings are usage errors naming the new flag -------
+
+@pytest.mark.parametrize("argv, use", [
+    (["crater", "CASE", "--time", "4"], "use --at US"),
+    (["all", "CASE", "--time", "4"], "use --at US"),
+    (["uncertainty", "CASE", "--time", "none"], "use --time-study DIR"),
+    (["uncertainty", "CASE", "--resolution", "doc/data/resolution"], "use --resolution-study DIR"),
+    (["uncertainty", "CASE", "--plate", "doc/data/plate"], "use --plate-study DIR"),
+    (["validate", "CASE", "--late", "none"], "use --time-study DIR"),
+])
+def test_an_old_flag_spelling_names_the_new_flag(case, capsys, argv, use):
+    with pytest.raises(SystemExit) as stop:
+        main([str(case) if a == "CASE" else a for a in argv])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert f"{argv[2]} has been renamed: {use}" in err

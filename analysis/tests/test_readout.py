@@ -110,12 +110,12 @@ def test_analysis_at_a_time_reads_the_frame_nearest_it(tmp_path, capsys):
     # 40, 60, 80 front ejecta particles at 2.5, 3.0 and 4.0 us
     folder = _case_dump(tmp_path, [1.0, 1.1, 1.2], [40, 60, 80], [2.5, 3.0, 4.0])
     mass = 2703 * DX ** 3 * 1e6
-    assert main(["ejecta", str(folder), "--time", "3.02", "--json"]) == 0
+    assert main(["ejecta", str(folder), "--at", "3.02", "--json"]) == 0
     got = json.loads(capsys.readouterr().out)
     assert got["front_ejecta_mass_mg"] == pytest.approx(60 * mass, rel=1e-9)
     # 3.5 us is 0.5 us from the nearest frame: refused, naming it
-    assert main(["ejecta", str(folder), "--time", "3.5", "--json"]) == 1
+    assert main(["ejecta", str(folder), "--at", "3.5", "--json"]) == 1
     err = capsys.readouterr().err
     assert "no frame at 3.5 us: the nearest is at 3 us" in err
-    assert main(["ejecta", str(folder), "--time", "3", "--frame", "1"]) == 1
+    assert main(["ejecta", str(folder), "--at", "3", "--frame", "1"]) == 1
     assert "give one of them" in capsys.readouterr().err

@@ -80,8 +80,8 @@ def preset_at_4us(root, case, thickness, values, perforated=True):
 
 def cli(root, case, *extra) -> int:
     """`analysis uncertainty` on one case with the machined studies under root."""
-    return main(["uncertainty", str(case), "--resolution", str(root / "resolution"),
-                 "--plate", str(root / "plate"), "--reference", str(root / "reference.json"),
+    return main(["uncertainty", str(case), "--resolution-study", str(root / "resolution"),
+                 "--plate-study", str(root / "plate"), "--reference", str(root / "reference.json"),
                  *extra])
 
 
@@ -184,7 +184,7 @@ def test_readout_trend_is_reported_and_marked(studies, capsys):
     assert got["front_ejecta_mass_mg"]["time_converged"] is False
     assert got["crater_diameter_mm"]["time_converged"] is True
     # --time none: without the repository's time study (it holds a v5_t1)
-    assert cli(studies, case, "--time", "none") == 0
+    assert cli(studies, case, "--time-study", "none") == 0
     table = capsys.readouterr().out
     row = next(line for line in table.splitlines() if line.startswith("| v5_t1"))
     cells = [c.strip() for c in row.strip("|").split("|")]
@@ -196,8 +196,8 @@ def test_bad_input_is_refused_with_the_file(studies, capsys):
     case = preset_file(studies, "v5_t1", 1.0, {"crater_diameter_mm": 4.0})
     with pytest.raises(AnalysisError, match="given twice"):
         run(studies, [case, case])
-    assert main(["uncertainty", str(studies / "missing.json"), "--resolution",
-                 str(studies / "resolution"), "--plate", str(studies / "plate")]) == 1
+    assert main(["uncertainty", str(studies / "missing.json"), "--resolution-study",
+                 str(studies / "resolution"), "--plate-study", str(studies / "plate")]) == 1
     assert "missing.json: no answers" in capsys.readouterr().err
     with pytest.raises(AnalysisError, match="no such resolution"):
         uncertainty([case], studies / "nowhere")
@@ -287,7 +287,7 @@ def test_a_hole_that_opens_later_takes_the_time_study_value(studies, capsys):
     assert hole["estimate"] == 1.02 and hole["spacing_method"] == "none"
     assert hole["time_factor"] is None and hole["uncertainty"] == pytest.approx(0.02)
     assert got["cases"]["v3_t2"]["perforated_late"] is True
-    assert cli(studies, case, "--time", str(root), "--time-edges", "none") == 0
+    assert cli(studies, case, "--time-study", str(root), "--time-edges", "none") == 0
     row = next(line for line in capsys.readouterr().out.splitlines()
                if line.startswith("| v3_t2"))
     cells = [c.strip() for c in row.strip("|").split("|")]
@@ -337,7 +337,7 @@ def test_a_late_crater_with_two_ridges_is_marked_with_the_other_ridge(studies, c
                       studies / "reference.json", time_root=root)
     assert got["cases"]["v3_t2"]["answers"]["crater_diameter_mm"]["time_second_ridge"] == 4.1
     assert got["cases"]["v3_t2"]["answers"]["hole_diameter_mm"]["time_second_ridge"] is None
-    assert cli(studies, case, "--time", str(root), "--time-edges", "none") == 0
+    assert cli(studies, case, "--time-study", str(root), "--time-edges", "none") == 0
     out = capsys.readouterr().out
     row = next(line for line in out.splitlines() if line.startswith("| v3_t2"))
     assert "@12 (2 ridges: 4.1)" in row.split("|")[3]
@@ -400,7 +400,7 @@ def test_biases_come_from_the_studied_cases_nearest_in_speed(studies):
 
 
 def test_several_time_studies_a_case_takes_the_longest_and_edges_at_the_common_time(studies):
-    """--time DIR,DIR: a case in both studies takes the one that ran longest; a free-edge run
+    """--time-study DIR,DIR: a case in both studies takes the one that ran longest; a free-edge run
     that stops before the held one gives the bias at its own last time, carried."""
     case = preset_at_4us(studies, "v3_t1", 1.0, {"front_ejecta_mass_mg": 4.0})
     short = time_study(studies / "short", "v3_t1", 1.0, {
@@ -472,7 +472,7 @@ def test_a_study_is_not_applied_to_a_case_of_another_diameter_or_material(studie
     assert row["answers"]["crater_diameter_mm"]["preset"] == 3.5
     assert why in row["no_estimate"] and "resolution studies v3_t1, v7_t1" in row["no_estimate"]
     assert "(no run record there: taken as the reference geometry)" in row["no_estimate"]
-    assert cli(studies, case, "--time", "none") == 0
+    assert cli(studies, case, "--time-study", "none") == 0
     out = capsys.readouterr().out
     cells = [c.strip() for c in next(l for l in out.splitlines()
                                      if l.startswith("| v3_t1")).strip("|").split("|")]

@@ -361,4 +361,4 @@ def test_late_section_reads_each_time_studys_last_answers(tmp_path):
     assert "crater depth, v3_t4" not in main_list and "(late)" not in main_list
     # no time study: no section 7
     write_report(matrix, out, tmp_path / "images", late_dir=None)
-    assert "## 7." not in out.read_text() and "--late none" in out.read_text()
+    assert "## 7." not in out.read_text() and "--time-study none" in out.read_text()
