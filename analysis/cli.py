@@ -9,7 +9,7 @@
     readout  are the answers converged in simulated time (over the last frames of the dump)?
     resolution  one case at several spacings: per answer its extrapolation or spread
     uncertainty a preset's answers with their uncertainty (spacing, plate edges, round-off)
-    validate the answers of a run matrix against independent references: doc/validation.md
+    validate a run matrix against independent references: <matrix_dir>/validation.md
     answers  an analysed case's answers, one per line (scripts/demo.sh)
 
 A CASE is a folder with log.lammps and a dump (dump.sphere_plate or the only dump* file), or a
@@ -288,13 +288,21 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("validate", help="a run matrix against independent references: report",
                        description="Read <matrix_dir>/<resolution>/<case>/analysis/answers.json "
                        "(scripts/run_matrix.py --analyse) and write the validation report "
-                       "(Markdown) and its plots validation_*.png: ballistic limit, crater depth "
-                       "and diameter, hole diameter, the study's gas-gun findings, planar shock "
-                       "references. The hand-written part of an existing report is kept.")
+                       "(Markdown) and its plots validation_*.png, by default into the run "
+                       "folder (<matrix_dir>/validation.md, <matrix_dir>/images): ballistic limit, "
+                       "crater depth and diameter, hole diameter, the study's gas-gun findings, "
+                       "planar shock references. The hand-written part of an existing report is "
+                       "kept.")
     p.add_argument("matrix_dir", help="folder given to scripts/run_matrix.py --out")
-    p.add_argument("--resolution", default="quick", help="preset subfolder (default quick)")
-    p.add_argument("--out", default="doc/validation.md", help="report (default doc/validation.md)")
-    p.add_argument("--images", default="doc/images", help="folder of the plots (doc/images)")
+    p.add_argument("--resolution", default="quick",
+                   help="the preset's folder in matrix_dir, as scripts/run_matrix.py names it: "
+                   "<resolution>[_<symmetry>] (default quick)")
+    p.add_argument("--out", metavar="REPORT.md|DIR",
+                   help="the report: a .md file, or a folder for <DIR>/validation.md (default: "
+                   "<matrix_dir>/validation.md, in the run folder; the repository's report is "
+                   "--out doc/validation.md)")
+    p.add_argument("--images", metavar="DIR",
+                   help="folder of the plots (default: images/ beside the report)")
     p.add_argument("--time-study", default=str(REPO / "doc" / "data" / "time20"), metavar="DIR",
                    help="read-out time study (<DIR>/<case>/t<T>us.json): its last answers get "
                    "section 7, the same comparisons read later (the repository's "
@@ -540,13 +548,14 @@ def _readout(args) -> dict:
 
 
 def _validate(args) -> int:
-    from analysis.validation import run_planar_decks, write_report
+    from analysis.validation import report_paths, run_planar_decks, write_report
     planar = None
     if args.planar:
         planar = run_planar_decks(Path(__file__).resolve().parents[1])
     out = write_report(args.matrix_dir, args.out, args.images, args.resolution, planar,
                        None if args.time_study == "none" else args.time_study)
-    print(f"validation report {out}, plots {Path(args.images) / 'validation_*.png'}")
+    images = report_paths(args.matrix_dir, args.out, args.images)[1]
+    print(f"validation report {out}, plots {images / 'validation_*.png'}")
     return 1 if planar and planar[0] != 0 else 0
 
 

@@ -276,6 +276,49 @@ def test_validate_command(tmp_path, capsys):
     assert "answers.json" in capsys.readouterr().err
 
 
+def _repository_report():
+    """The repository's report and plots: (path, bytes, mtime) of each."""
+    from analysis.cli import REPO
+    files = [REPO / "doc" / "validation.md", *sorted((REPO / "doc" / "images").glob("validation_*"))]
+    return [(f, f.read_bytes(), f.stat().st_mtime_ns) for f in files if f.is_file()]
+
+
+def test_validate_writes_into_the_run_folder_by_default(tmp_path, monkeypatch, capsys):
+    """Without --out the report and its plots go into the matrix folder, never into the
+    repository's doc/validation.md and doc/images (nor a doc/ of the working directory)."""
+    matrix = _matrix(tmp_path, {"v3_t1": _answers("v3_t1", True, 2.2, 5.0)})
+    before = _repository_report()
+    monkeypatch.chdir(tmp_path)
+    assert main(["validate", str(matrix), "--time-study", "none"]) == 0
+    assert f"validation report {matrix / 'validation.md'}" in capsys.readouterr().out
+    text = (matrix / "validation.md").read_text()
+    assert (matrix / "images" / "validation_ballistic_limit.png").stat().st_size > 1000
+    assert "](images/validation_ballistic_limit.png)" in text
+    # the report names the command that wrote it, with its own --out and no --images
+    assert f"analysis validate {matrix} --out {matrix / 'validation.md'} --time-study none`" in text
+    assert not (tmp_path / "doc").exists()
+    assert _repository_report() == before
+
+
+def test_validate_out_is_a_report_or_a_folder(tmp_path, capsys):
+    matrix = _matrix(tmp_path, {"v3_t1": _answers("v3_t1", True, 2.2, 5.0)})
+    # a folder: <DIR>/validation.md and <DIR>/images
+    assert main(["validate", str(matrix), "--out", str(tmp_path / "r"), "--time-study",
+                 "none"]) == 0
+    assert (tmp_path / "r" / "validation.md").is_file()
+    assert (tmp_path / "r" / "images" / "validation_hole_diameter.png").is_file()
+    # a report: its plots in images/ beside it, unless --images says otherwise
+    assert main(["validate", str(matrix), "--out", str(tmp_path / "doc" / "report.md"),
+                 "--time-study", "none"]) == 0
+    assert (tmp_path / "doc" / "images" / "validation_hole_diameter.png").is_file()
+    assert main(["validate", str(matrix), "--out", str(tmp_path / "x.md"), "--images",
+                 str(tmp_path / "pictures"), "--time-study", "none"]) == 0
+    text = (tmp_path / "x.md").read_text()
+    assert "](pictures/validation_hole_diameter.png)" in text
+    assert f"--images {tmp_path / 'pictures'}" in text
+    capsys.readouterr()
+
+
 def test_cases_from_folder_names(tmp_path):
     matrix = _matrix(tmp_path, {"v5_t2": _answers("v5_t2", True, 0.5, 2.0),
                                 "v3_t1": _answers("v3_t1", True, 2.2, 5.0)})
