@@ -183,7 +183,7 @@ def test_readout_trend_is_reported_and_marked(studies, capsys):
     assert got["front_ejecta_mass_mg"]["trend_per_us"] == 1.5
     assert got["front_ejecta_mass_mg"]["time_converged"] is False
     assert got["crater_diameter_mm"]["time_converged"] is True
-    # --time none: without the repository's time study (it holds a v5_t1)
+    # --time-study none: without the repository's time study (it holds a v5_t1)
     assert cli(studies, case, "--time-study", "none") == 0
     table = capsys.readouterr().out
     row = next(line for line in table.splitlines() if line.startswith("| v5_t1"))
