@@ -102,7 +102,7 @@ def test_restart_continues_the_run(tmp_path, nprocs, steps):
     pair_and_fix = "\n".join(line for line in DECK.splitlines()
                              if line.startswith(("pair_style", "pair_coeff", "fix ", "neighbor",
                                                  "neigh_modify", "variable", "compute",
-                                                 "thermo", "if")) and not line.endswith("&"))
+                                                 "thermo", "if", "sph_material")) and not line.endswith("&"))
     second = ("variable restart_dir string ../continuous\n"
               "read_restart ${restart_dir}/state.restart\n" + pair_and_fix +
               "\nrun ${steps}\n" + FINAL)
