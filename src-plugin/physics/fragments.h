@@ -12,13 +12,16 @@
 // (the fragment with the most target mass) and sorts every other fragment to the front (impact
 // side, +axis) or the rear of the plate, whose original surfaces are z_rear < z_front:
 //
-//     com_z > z_front                     -> front
-//     com_z < z_rear                      -> rear
-//     z_rear <= com_z <= z_front:  v_z > 0 -> front,  v_z < 0 -> rear,
-//                                  v_z = 0 -> front if com_z >= (z_rear + z_front)/2, else rear
+//     com_z > z_front                          -> front
+//     com_z < z_rear                           -> rear
+//     z_rear <= com_z <= z_front:  |v_z| > V:   v_z > 0 -> front,  v_z < 0 -> rear,
+//                                  |v_z| <= V:  front if com_z >= (z_rear + z_front)/2, else rear
 //
 // (z is the axis of the plate's normal, com_z and v_z the fragment's centre of mass and its
-// velocity along it).
+// velocity along it, V >= 0 the slab speed). Inside the slab a fragment in flight leaves through
+// the surface it moves towards; one slower than V (debris lodged in the hole, rattling at a
+// fraction of a m/s) is put by its position, at the surface it is nearer to. V = 0 leaves only a
+// fragment exactly at rest to its position.
 //
 // Symmetric models (symmetry planes normal to other axes, at most one per axis, physics/symmetry.h):
 // a fragment that touches k of the P planes is one fragment of the full model with 2^k times its
@@ -199,13 +202,15 @@ struct PlateSurfaces {
   double front = 0.0;
 };
 
-// Front or rear ejecta, from the centre of mass com and its velocity v along the axis.
-inline FragmentClass classifyEjecta(double com, double v, const PlateSurfaces &plate)
+// Front or rear ejecta, from the centre of mass com and its velocity v along the axis. Inside the
+// slab, by the sign of v if |v| > slab_speed (>= 0), else by the nearer surface (the mid-plane
+// counts as front).
+inline FragmentClass classifyEjecta(double com, double v, const PlateSurfaces &plate,
+                                    double slab_speed = 0.0)
 {
   if (com > plate.front) return FRONT;
   if (com < plate.rear) return REAR;
-  if (v > 0.0) return FRONT;
-  if (v < 0.0) return REAR;
+  if (std::fabs(v) > slab_speed) return v > 0.0 ? FRONT : REAR;
   return com >= 0.5 * (plate.rear + plate.front) ? FRONT : REAR;
 }
 
@@ -276,9 +281,12 @@ struct SymmetryReading {
   double total() const { return full ? static_cast<double>(1 << planes) : 1.0; }
 };
 
+// The target body and the class of every other fragment (classifyEjecta with slab_speed), and
+// the sums of EjectaSummary.
 inline EjectaSummary classifyFragments(const std::vector<FragmentPiece> &fragments,
                                        const PlateSurfaces &plate, int axis,
-                                       const SymmetryReading &symmetry = SymmetryReading())
+                                       const SymmetryReading &symmetry = SymmetryReading(),
+                                       double slab_speed = 0.0)
 {
   EjectaSummary s;
   s.target = targetFragment(fragments);
@@ -294,7 +302,8 @@ inline EjectaSummary classifyFragments(const std::vector<FragmentPiece> &fragmen
       s.target_mass = total * f.mass;    // its copies, if it touches not all planes, included
       continue;
     }
-    const FragmentClass c = classifyEjecta(centreOfMass(f), comVelocity(f, axis), plate);
+    const FragmentClass c = classifyEjecta(centreOfMass(f), comVelocity(f, axis), plate,
+                                             slab_speed);
     s.classes[k] = c;
     if (c == FRONT) {
       s.front_count += copies;

@@ -253,6 +253,81 @@ TEST(ClassifyEjecta, AtRestInsideTheSlabByTheNearerSurface)
   EXPECT_EQ(classifyEjecta(-0.6e-3, 0.0, plate), REAR);
 }
 
+// Debris lodged in the hole of a perforated plate rattles at a fraction of a m/s: the
+// axisymmetric v3_t1 run at 0.05 mm (plate atoms at z = -1.0 ... -0.05 mm) has a 0.046 mg ring at
+// z_c = -0.22 mm whose v_c goes -0.03, +0.21, -0.17, +0.46 m/s between 17 and 25 us.
+const PlateSurfaces lodged_plate{-1.0e-3, -0.05e-3};
+const double lodged_z = -0.22e-3;
+
+TEST(ClassifyEjecta, LodgedDebrisFlipsWithTheSignOfItsRattle)
+{
+  // without a slab speed (the default, and V = 0) its class follows the sign: four flips
+  const std::vector<double> rattle = {-0.03, 0.21, -0.17, 0.46};
+  const std::vector<FragmentClass> flips = {REAR, FRONT, REAR, FRONT};
+  for (std::size_t k = 0; k < rattle.size(); k++) {
+    EXPECT_EQ(classifyEjecta(lodged_z, rattle[k], lodged_plate), flips[k]) << rattle[k];
+    EXPECT_EQ(classifyEjecta(lodged_z, rattle[k], lodged_plate, 0.0), flips[k]) << rattle[k];
+  }
+}
+
+TEST(ClassifyEjecta, LodgedDebrisSlowerThanTheSlabSpeedByItsPosition)
+{
+  // V = 1 m/s: always front, the surface it is nearer to (mid-plane -0.525 mm)
+  EXPECT_EQ(classifyEjecta(lodged_z, 0.21, lodged_plate, 1.0), FRONT);
+  EXPECT_EQ(classifyEjecta(lodged_z, -0.17, lodged_plate, 1.0), FRONT);
+  for (double v : {-0.03, 0.21, -0.17, 0.46})
+    EXPECT_EQ(classifyEjecta(lodged_z, v, lodged_plate, 1.0), FRONT) << v;
+  // the v5_t2 lump: 2 mm plate (-2.0 ... -0.05 mm, mid-plane -1.025 mm), z_c = -1.074 mm,
+  // v_c = -0.01 m/s: rear, by position, whatever the sign of its rattle
+  const PlateSurfaces thick{-2.0e-3, -0.05e-3};
+  EXPECT_EQ(classifyEjecta(-1.074e-3, -0.01, thick, 1.0), REAR);
+  EXPECT_EQ(classifyEjecta(-1.074e-3, 0.01, thick, 1.0), REAR);
+  EXPECT_EQ(classifyEjecta(-1.074e-3, 0.01, thick), FRONT);
+  // faster than V: by the sign as before (slow debris leaving through the slab, 5-19 m/s)
+  EXPECT_EQ(classifyEjecta(lodged_z, -5.0, lodged_plate, 1.0), REAR);
+  EXPECT_EQ(classifyEjecta(-0.9e-3, 19.0, lodged_plate, 1.0), FRONT);
+  // outside the slab the speed does not matter
+  EXPECT_EQ(classifyEjecta(1e-4, -0.1, lodged_plate, 1.0), FRONT);
+  EXPECT_EQ(classifyEjecta(-2e-3, 0.1, lodged_plate, 1.0), REAR);
+}
+
+TEST(ClassifyEjecta, AtTheSlabSpeedByPositionJustAboveBySign)
+{
+  // |v_c| = V is slow: by position; the next double above V goes by its sign
+  const double v = 1.0, above = std::nextafter(1.0, 2.0);
+  EXPECT_EQ(classifyEjecta(-0.9e-3, v, plate, v), REAR);       // rear half, moving up at V
+  EXPECT_EQ(classifyEjecta(-0.1e-3, -v, plate, v), FRONT);     // front half, moving down at V
+  EXPECT_EQ(classifyEjecta(-0.9e-3, above, plate, v), FRONT);
+  EXPECT_EQ(classifyEjecta(-0.1e-3, -above, plate, v), REAR);
+  // the mid-plane is front, as at rest
+  EXPECT_EQ(classifyEjecta(-0.5e-3, -v, plate, v), FRONT);
+  EXPECT_EQ(classifyEjecta(std::nextafter(-0.5e-3, -1.0), v, plate, v), REAR);
+}
+
+TEST(ClassifyEjecta, ZeroSlabSpeedIsTheSignRule)
+{
+  // V = 0 (and the default) gives exactly the classes of the rule before the slab speed, at rest,
+  // moving, +-0, NaN and on the surfaces
+  auto sign_rule = [](double com, double v, const PlateSurfaces &p) {
+    if (com > p.front) return FRONT;
+    if (com < p.rear) return REAR;
+    if (v > 0.0) return FRONT;
+    if (v < 0.0) return REAR;
+    return com >= 0.5 * (p.rear + p.front) ? FRONT : REAR;
+  };
+  const std::vector<double> coms = {1e-4, 0.0, -0.1e-3, -0.4e-3, -0.5e-3, -0.6e-3, -1.0e-3, -2e-3};
+  const std::vector<double> speeds = {-500.0, -1.0, -1e-300, -0.0, 0.0, 1e-300, 1.0, 500.0,
+                                      std::nan("")};
+  for (double com : coms)
+    for (double v : speeds) {
+      EXPECT_EQ(classifyEjecta(com, v, plate, 0.0), sign_rule(com, v, plate)) << com << " " << v;
+      EXPECT_EQ(classifyEjecta(com, v, plate), sign_rule(com, v, plate)) << com << " " << v;
+    }
+  EXPECT_EQ(classifyEjecta(-0.1e-3, -1e-300, plate, 0.0), REAR);
+  EXPECT_EQ(classifyEjecta(-0.9e-3, 1e-300, plate, 0.0), FRONT);
+  EXPECT_EQ(classifyEjecta(-0.9e-3, -0.0, plate, 0.0), REAR);      // at rest: rear half
+}
+
 TEST(TargetFragment, MostTargetMassNotMostMass)
 {
   // fragment 1: big projectile chunk with a little plate; fragment 5: most of the plate
@@ -312,6 +387,31 @@ TEST(ClassifyFragments, ConstructedImpact)
   EXPECT_DOUBLE_EQ(s.largest_diameter, equivalentDiameter(4.0 / 2700.0));
   EXPECT_DOUBLE_EQ(s.momentum, 2.0 * 300 + 4.0 * 100 - 3.0 * 200 - 0.5 * 50);
   EXPECT_DOUBLE_EQ(s.kinetic, 0.5 * (2.0 * 9e4 + 4.0 * 1e4 + 3.0 * 4e4 + 0.5 * 2500));
+}
+
+// The slab speed in the sums: the lodged ring rattling in the hole of v3_t1 stays front ejecta at
+// V = 1 m/s (front + rear unchanged), while without it its mass goes to and fro.
+TEST(ClassifyFragments, SlabSpeedKeepsLodgedDebrisInOneClass)
+{
+  const double ring = 0.046e-6;    // kg
+  for (double v : {-0.03, 0.21, -0.17, 0.46}) {
+    const std::vector<FragmentPiece> fragments = {piece(1, 1.0e-3, -0.5e-3, 0.0, 1.0e-3),
+                                                  piece(5, ring, lodged_z, v, ring),
+                                                  piece(9, 2.0e-6, -3.0e-3, -2000.0, 2.0e-6)};
+    const EjectaSummary s = classifyFragments(fragments, lodged_plate, 2, SymmetryReading(), 1.0);
+    EXPECT_EQ(s.classes[1], FRONT) << v;
+    EXPECT_DOUBLE_EQ(s.front_mass, ring) << v;
+    EXPECT_DOUBLE_EQ(s.rear_mass, 2.0e-6) << v;
+    const EjectaSummary old = classifyFragments(fragments, lodged_plate, 2);
+    EXPECT_EQ(old.classes[1], v > 0 ? FRONT : REAR) << v;
+    EXPECT_DOUBLE_EQ(old.front_mass + old.rear_mass, s.front_mass + s.rear_mass) << v;
+    // V = 0 is the default, class by class and sum by sum
+    const EjectaSummary zero = classifyFragments(fragments, lodged_plate, 2, SymmetryReading(), 0.0);
+    EXPECT_EQ(zero.classes, old.classes);
+    EXPECT_EQ(zero.front_mass, old.front_mass);
+    EXPECT_EQ(zero.rear_mass, old.rear_mass);
+    EXPECT_EQ(zero.front_count, old.front_count);
+  }
 }
 
 TEST(ClassifyFragments, LargestEjectaTieGoesToTheSmallerId)
