@@ -51,7 +51,7 @@ static constexpr double MIN_LAYERS = 8.0;       // particle layers through the p
 ComputeSPHEjecta::ComputeSPHEjecta(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), cutoff(0.0), cutoff_given(false), targetbit(0), axis(2),
     surfaces_given(false), initial_mass(0.0), initial_mass_given(false), full_reading(true),
-    first_init_done(false),
+    slab_speed(0.0), first_init_done(false),
     list(nullptr), pair(nullptr), nmax(0), label(nullptr), peratom(nullptr), nlocal_rows(0),
     maxlocal(0), local(nullptr), analysed_step(-1)
 {
@@ -117,10 +117,18 @@ ComputeSPHEjecta::ComputeSPHEjecta(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Compute sph/ejecta symmetry {} is unknown: expected full (full-model "
                    "equivalents) or model (the model's own sums)", name);
       iarg += 2;
+    } else if (word == "slab_speed") {
+      need(1);
+      slab_speed = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(slab_speed >= 0.0))
+        error->all(FLERR, "Compute sph/ejecta slab_speed {} must be >= 0 (a speed: fragments "
+                   "inside the plate's slab moving slower than it along the axis are put by their "
+                   "position)", arg[iarg + 1]);
+      iarg += 2;
     } else {
       error->all(FLERR,
                  "Unknown compute sph/ejecta keyword {}: expected cutoff, target, surfaces, axis, "
-                 "initial_mass or symmetry",
+                 "initial_mass, symmetry or slab_speed",
                  word);
     }
   }
@@ -284,6 +292,10 @@ void ComputeSPHEjecta::first_init()
                    "compute {} sph/ejecta: linking length {:.8g}, plate surfaces {:.8g} {:.8g}, "
                    "initial mass {:.10g}\n",
                    id, cutoff, plate.rear, plate.front, initial_mass);
+  if (comm->me == 0 && slab_speed > 0.0)
+    utils::logmesg(lmp, "compute {} sph/ejecta: slab speed {:.8g}: fragments inside the plate's "
+                   "slab with |v| <= it along the axis are put by their position\n", id,
+                   slab_speed);
   log_symmetry();
 }
 
@@ -490,7 +502,7 @@ void ComputeSPHEjecta::merge_fragments()
   for (std::size_t k = 0; k < pieces.size(); k++)
     pieces[k] = FragmentPiece::unpack(&all[k * width]);
   fragments = mergePieces(std::move(pieces));
-  summary = classifyFragments(fragments, plate, axis, reading);
+  summary = classifyFragments(fragments, plate, axis, reading, slab_speed);
 }
 
 void ComputeSPHEjecta::fill_outputs()

@@ -61,6 +61,7 @@ class ComputeSPHEjecta : public LAMMPS_NS::Compute {
   bool full_reading;                               // symmetry full (default) | model
   std::vector<SymmetryPlane> planes;               // of fix sph/impact, at most one per axis
   SymmetryReading reading;
+  double slab_speed;             // inside the slab, |v| <= it: by position (physics/fragments.h)
   std::vector<LAMMPS_NS::bigint> initial_type_count;    // per-type masses: atoms of each type
   bool first_init_done;
 

@@ -365,6 +365,47 @@ def test_front_rear_and_target_classes(tmp_path):
     assert plate.sum() == 256 and np.all(cls[plate] == 1)
 
 
+def test_slab_speed_puts_slow_fragments_in_the_slab_by_position(tmp_path):
+    """Debris lodged in the hole rattles at a fraction of a m/s: with slab_speed 1 a fragment
+    inside the slab (z in [-3, 0] spacings, mid-plane -1.5) slower than 1 m/s along z is put by
+    its position, |v_z| = 1 m/s included; a faster one by its sign. The default compute (ej0)
+    keeps the sign rule; front + rear is the same in both, on 2 ranks."""
+    atoms = Atoms().block((0, 0, -3), (7, 7, 0), 1)           # the target body
+    atoms.add([(11, 0, -1)], 2, (0.0, 0.0, -0.2))             # front half, rattling down
+    atoms.add([(11, 4, -2)], 2, (0.0, 0.0, 0.3))              # rear half, rattling up
+    atoms.add([(11, 2, -2.5)], 2, (0.0, 0.0, 1.0))            # rear half, at the slab speed
+    atoms.add([(11, 7, -1)], 2, (0.0, 0.0, -5.0))             # front half, leaving at 5 m/s
+    extra = ("compute ej0 all sph/ejecta\n"
+             "fix at all ave/time 1 1 1 c_ej0[*] file ej0.txt format \" %.17g\"\n"
+             "dump d0 all custom 1 classes0.dump id c_ej0[2]\n"
+             "dump_modify d0 sort id\n")
+    vector, frame, (pos, types, vel, ids), result = run_constructed(
+        tmp_path, atoms, ((-1, 13), (-1, 9), (-5, 2)), nprocs=2,
+        compute="compute ej all sph/ejecta slab_speed 1.0", extra=extra)
+    m2 = MASS[2]
+    assert vector["fragments"] == 5
+    assert (vector["front_count"], vector["rear_count"]) == (1, 3)
+    assert vector["front_mass"] == pytest.approx(m2, rel=1e-12)
+    assert vector["rear_mass"] == pytest.approx(3 * m2, rel=1e-12)
+    assert_bookkeeping(vector)
+    sign_rule = [float(w) for w in (tmp_path / "ej0.txt").read_text().splitlines()[-1].split()[1:]]
+    assert (sign_rule[0], sign_rule[2]) == (2, 2)
+    assert sign_rule[1] + sign_rule[3] == pytest.approx(vector["front_mass"] + vector["rear_mass"],
+                                                        rel=1e-12)
+    # per atom: the four single atoms, by their (z, v_z)
+    order = np.argsort(ids)
+    z, vz = pos[order, 2] / A, vel[order, 2]
+    with_speed = by_id(frame, "c_ej[2]")
+    without = by_id(read_last_frame(tmp_path / "classes0.dump"), "c_ej0[2]")
+    expected = {(-1.0, -0.2): (1, 2), (-2.0, 0.3): (2, 1), (-2.5, 1.0): (2, 1), (-1.0, -5.0): (2, 2)}
+    single = by_id(frame, "type") == 2
+    assert single.sum() == 4
+    for k in np.flatnonzero(single):
+        assert (with_speed[k], without[k]) == expected[(round(z[k], 6), vz[k])], (z[k], vz[k])
+    assert "compute ej sph/ejecta: slab speed 1: fragments inside the plate's slab" in result.output
+    assert "compute ej0 sph/ejecta: slab speed" not in result.output
+
+
 def test_atoms_that_leave_the_box_are_lost_mass(tmp_path):
     # a 2^3 projectile blob flies out of the fixed box through +x; thermo_modify lost ignore
     atoms = Atoms().block((0, 0, 0), (5, 5, 2), 1).block((9, 0, 0), (10, 1, 1), 2, (2000.0, 0, 0))
@@ -437,7 +478,15 @@ def run_bad(tmp_path, compute, deck=None):
 @pytest.mark.parametrize("compute,expected", [
     ("compute ej all sph/ejecta linking 1e-4",
      ["Unknown compute sph/ejecta keyword linking",
-      "expected cutoff, target, surfaces, axis, initial_mass or symmetry"]),
+      "expected cutoff, target, surfaces, axis, initial_mass, symmetry or slab_speed"]),
+    ("compute ej all sph/ejecta slab_speed -1",
+     ["Compute sph/ejecta slab_speed -1 must be >= 0", "a speed"]),
+    ("compute ej all sph/ejecta slab_speed -0.5 cutoff 1.5e-4",
+     ["Compute sph/ejecta slab_speed -0.5 must be >= 0"]),
+    ("compute ej all sph/ejecta slab_speed", ["compute sph/ejecta",
+                                              "keyword slab_speed needs 1 value"]),
+    ("compute ej all sph/ejecta slab_speed fast",
+     ["Expected floating point parameter instead of 'fast'"]),
     ("compute ej all sph/ejecta cutoff 0", ["Compute sph/ejecta cutoff 0 must be > 0"]),
     ("compute ej all sph/ejecta cutoff -1e-4", ["Compute sph/ejecta cutoff -0.0001 must be > 0"]),
     ("compute ej all sph/ejecta cutoff", ["compute sph/ejecta", "keyword cutoff needs 1 value"]),
