@@ -35,7 +35,9 @@ with other -var values, a changed or other material file of the same name) is re
 differences named, never reused; move it away or use another --out. A finished folder older
 than the record (impact.done only) is refused too, whatever its marker says: it was made with the
 physics of its time (instant failure was the deck's default, no Johnson-Cook hand-over), which
-impact.done does not record.
+impact.done does not record. So is a record without slab_speed_m_s (compute sph/ejecta's
+slab_speed, which the deck fixes, DECK_FIXED): it was run with slab_speed 0, whose front and rear
+ejecta differ from the deck's for slow debris inside the plate's slab.
 
 See doc/impact_decks.md.
 """
@@ -164,6 +166,15 @@ RUNNER_VARIABLES = {"speed": "--speeds", "thickness": "--thicknesses", "time": "
                     "logfile": None, "check": None}
 # deck variables that are no settings: the deck takes them from the material file
 FROM_MATERIAL_FILE = ("rho1", "rho2")
+# Settings the deck fixes (no deck variable) that decide a case's answers: the key of the run
+# record's "physics", the deck's value, and the value of a record without the key (written by the
+# deck before it set it). compute sph/ejecta's slab_speed (m/s): a fragment inside the plate's slab
+# slower than it is front or rear ejecta by its position, else by the sign of its velocity. A
+# record without it was run with slab_speed 0 (the sign rule): its dump and thermo hold the classes
+# of that rule, which a resumed or extended run would continue with the deck's, so such a folder
+# is refused like any other difference. analysis/tests/test_run_records.py checks the deck's
+# values.
+DECK_FIXED = (("slab_speed_m_s", 1.0, 0.0),)
 
 
 def setting_value(key: str, text):
@@ -343,6 +354,13 @@ def record_mismatch(case: Case, record: dict) -> str | None:
     why = [f"{key} {shown(have[key])} instead of {shown(want)}"
            for key, want in case.settings.items()
            if key in have and key != MATERIAL_FILE and not same_setting(have[key], want)]
+    physics = record.get("physics", {})
+    for key, deck, missing in DECK_FIXED:
+        value = physics.get(key, missing)
+        if not same_setting(value, deck):
+            why.append(f"{key} {shown(value)}"
+                       + ("" if key in physics else " (not in the record: a run of the deck before "
+                          "it set it)") + f" instead of {shown(deck)}")
     recorded_sha = record.get("case", {}).get("material_sha256", "unknown")
     if "unknown" not in (recorded_sha, case.material_sha256):
         if recorded_sha != case.material_sha256:

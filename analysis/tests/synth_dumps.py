@@ -276,16 +276,18 @@ RECORD_CASE = {"speed_km_s": 5.0, "thickness_mm": 1.0, "diameter_mm": 1.0, "dx_m
                "material_sha256": "unknown", "plate_material": "Al6061-T6",
                "projectile_material": "Al2024-T3", "rho1_kg_m3": 2703.0, "rho2_kg_m3": 2785.0}
 RECORD_PHYSICS = {"temperature": "thermal", "melt": "lindemann", "spall": "material",
-                  "softening": "crack_band"}
+                  "softening": "crack_band", "slab_speed_m_s": 1.0}
 
 
 def run_record(state: str = "done", time_us: float = 4.0, step: int = 400, particles: int = 34056,
                **settings) -> dict:
     """A run record (run.json) as the deck writes it, of the default case with `settings`
-    (record keys: speed_km_s=3, diameter_mm=2, edges="free", softening="off", ...)."""
+    (record keys: speed_km_s=3, diameter_mm=2, edges="free", softening="off", ...; a physics key
+    given None is left out, as in a record the deck wrote before it had that key)."""
     case = {k: settings.get(k, v) for k, v in RECORD_CASE.items()}
-    physics = {k: settings.get(k, v) for k, v in RECORD_PHYSICS.items()}
-    unknown = set(settings) - set(case) - set(physics)
+    physics = {k: settings.get(k, v) for k, v in RECORD_PHYSICS.items()
+               if settings.get(k, v) is not None}
+    unknown = set(settings) - set(case) - set(RECORD_PHYSICS)
     if unknown:
         raise KeyError(f"not settings of the run record: {sorted(unknown)}")
     return {"record": "sph-impact run record", "schema_version": 1,

@@ -80,6 +80,10 @@ def test_old_folder_of_a_spacing_study_is_not_reused(tmp_path, capsys):
      "symmetry quarter instead of none"),
     (dict(material_sha256="0" * 64), [], "material file /repo/potentials/Al_literature.sphimpact "
                                          "of SHA-256 000000000000... instead of"),
+    # a record of the deck before compute sph/ejecta's slab_speed: run with the sign rule (0)
+    (dict(slab_speed_m_s=None), [], "slab_speed_m_s 0 (not in the record: a run of the deck before "
+                                    "it set it) instead of 1"),
+    (dict(slab_speed_m_s=0.5), [], "slab_speed_m_s 0.5 instead of 1"),
 ])
 def test_folder_whose_record_differs_is_refused(tmp_path, capsys, record, asked, why):
     out = tmp_path / "runs"
@@ -153,6 +157,14 @@ def test_runner_settings_are_the_decks_and_its_record_has_them_all():
         assert f'"{key}":' in record, key
     # and the synthetic records of the tests have the deck's fields
     assert {k for k, _, _ in run_matrix.SETTINGS} <= set(RECORD_CASE) | set(RECORD_PHYSICS)
+    # the settings the deck fixes: its compute line's value, which its record writes
+    compute = re.findall(r"^compute\s+ej\s+all\s+sph/ejecta\s.*$", DECK.read_text(), re.M)
+    assert len(compute) == 1, compute
+    for key, value, _ in run_matrix.DECK_FIXED:
+        keyword = key.rsplit("_m_s", 1)[0]
+        assert float(re.search(rf"\b{keyword}\s+(\S+)", compute[0]).group(1)) == value, key
+        assert float(re.search(rf'"{key}":\s*([^,\s]+)', record).group(1)) == value, key
+        assert RECORD_PHYSICS[key] == value, key
 
 
 def test_an_extension_asks_for_a_time_the_deck_can_reach():

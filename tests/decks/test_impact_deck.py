@@ -172,7 +172,7 @@ def test_deck_writes_a_complete_run_record(tmp_path):
     assert (case["dx_mm"], case["side_mm"], case["diameter_mm"], case["edges"]) == (0.25, 2, 0.75,
                                                                                      "free")
     assert physics == {"temperature": "thermal", "melt": "lindemann", "spall": "material",
-                       "softening": "off"}
+                       "softening": "off", "slab_speed_m_s": 1.0}
     assert case["material_file"] == f"{POTENTIALS}/Al_literature.sphimpact"
     assert case["material_sha256"] == "0" * 64 and record["software"]["commit"] == "abc1234"
     assert record["software"]["lammps_version"] > 20200000
