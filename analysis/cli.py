@@ -395,7 +395,9 @@ def _frame_index(args) -> int:
     from analysis.readout import frame_at_time, frame_times
     dump, log = find_case_files(args.case)
     dump, log = Path(args.dump or dump), args.log or log
-    return frame_at_time(frame_times(dump, parse_log(log) if log else None), args.at)
+    times = frame_times(dump, parse_log(log) if log else None)
+    # counted from the end, which the dump reader finds without reading the frames before it
+    return frame_at_time(times, args.at) - len(times)
 
 
 def _load(args):

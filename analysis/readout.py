@@ -188,7 +188,10 @@ def readout(folder: str | Path, window: float = 0.25, relative: float = 0.02,
     series: dict[str, list] = {name: [] for name in QUANTITIES}
     times_us = []
     for k in inside:
-        case = last if k == len(times) - 1 else load_case(folder, index=k, **load_options)
+        # counted from the end: the dump reader finds a frame near the end without reading the
+        # frames before it (a positive index reads the whole file up to it, once per frame)
+        case = last if k == len(times) - 1 else load_case(folder, index=k - len(times),
+                                                          **load_options)
         answers = frame_answers(case, crater_options)
         times_us.append(case.frame.time * 1e6)
         for name in QUANTITIES:
