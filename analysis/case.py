@@ -50,6 +50,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis import columns
 from analysis.dumpio import DumpFormatError, DumpFrame, read_columns_header, read_frame
 from analysis.lammps_log import ThermoRun, parse_thermo
 from analysis.record import DENSITY_KEYS, RECORD, RecordError, read_record, record_densities
@@ -94,13 +95,14 @@ class LogInfo:
         return self._thermo
 
     def thermo_row(self, step: int) -> dict[str, float] | None:
-        """Values of the last thermo row printed at timestep `step` (None if there is none)."""
+        """Values of the last thermo row printed at timestep `step` (None if there is none), each
+        under its readable and its old name (analysis.columns: `front_ejecta_mass` and `c_ej[2]`)."""
         for run in reversed(self.thermo):
             if "Step" not in run.columns:
                 continue
             hits = np.nonzero(run["Step"] == step)[0]
             if len(hits):
-                return {c: float(run[c][hits[-1]]) for c in run.columns}
+                return run.row(hits[-1])
         return None
 
 
@@ -306,8 +308,9 @@ class Case:
     @property
     def classes(self) -> np.ndarray:
         if self.class_column is None:
-            raise AnalysisError(f"{self.dump}: no ejecta class column (c_<ID>[2] of compute "
-                                f"sph/ejecta) in the dump: add c_ej[1] c_ej[2] to the dump command")
+            raise AnalysisError(f"{self.dump}: no ejecta class column ({columns.CLASS}, or "
+                                f"c_<ID>[2] of compute sph/ejecta) in the dump: add c_ej[1] "
+                                f"c_ej[2] to the dump command")
         return np.rint(self.frame[self.class_column]).astype(int)
 
     @property
@@ -366,27 +369,38 @@ def _one(folder: Path, name: str, pattern: str, what: str, required: bool = True
 
 
 def detect_class_column(names: list[str], compute_id: str | None = None) -> tuple[str | None, str | None]:
-    """(class column, fragment column) of compute sph/ejecta in the dump's columns."""
+    """(class column, fragment column) of compute sph/ejecta in the dump's columns: the deck's
+    `ejecta_class` and `fragment_id` (also found as c_ej[2], c_ej[1]; analysis.columns), or
+    c_<ID>[2] and c_<ID>[1] of another compute ID, the log's first."""
     candidates = []
     if compute_id:
         candidates.append(compute_id)
-    candidates.append("ej")
+    candidates.append(columns.DECK_EJECTA)
     for name in names:
         match = re.fullmatch(r"c_(\w+)\[2\]", name)
         if match:
             candidates.append(match.group(1))
     for cid in dict.fromkeys(candidates):
-        if f"c_{cid}[2]" in names:
-            fragment = f"c_{cid}[1]" if f"c_{cid}[1]" in names else None
-            return f"c_{cid}[2]", fragment
+        klass, fragment = columns.ejecta_dump_columns(cid)
+        if columns.find_dump(klass, names):
+            return klass, (fragment if columns.find_dump(fragment, names) else None)
     return None, None
 
 
+def fragment_column_of(class_column: str) -> str:
+    """The fragment column that goes with a class column (`--class-column`)."""
+    cid = columns.ejecta_compute_of(class_column)
+    if cid is not None:
+        return columns.ejecta_dump_columns(cid)[1]
+    return class_column.replace("[2]", "[1]")
+
+
 def detect_damage_column(names: list[str], fix_id: str | None = None) -> str | None:
-    """The dump's damage column: f_<ID>[1] of the log's fix sph/damage, else f_damage[1] (the
-    decks' fix ID); None when neither is dumped."""
-    for name in ([f"f_{fix_id}[1]"] if fix_id else []) + ["f_damage[1]"]:
-        if name in names:
+    """The dump's damage column: that of the log's fix sph/damage, else the deck's `damage` (also
+    found as f_damage[1]); None when neither is dumped."""
+    ids = ([fix_id] if fix_id else []) + [columns.DECK_DAMAGE]
+    for name in dict.fromkeys(columns.damage_dump_column(i) for i in ids):
+        if columns.find_dump(name, names):
             return name
     return None
 
@@ -464,10 +478,10 @@ def load_case(path: str | Path | None = None, *, dump: str | Path | None = None,
     if class_column is None:
         class_column, fragment_column = detect_class_column(names, info.compute_id if info else None)
     else:
-        if class_column not in names:
+        if not columns.find_dump(class_column, names):
             raise DumpFormatError(f"{dump}: the dump has no column {class_column}")
-        fragment_column = class_column.replace("[2]", "[1]")
-        fragment_column = fragment_column if fragment_column in names else None
+        fragment_column = fragment_column_of(class_column)
+        fragment_column = fragment_column if columns.find_dump(fragment_column, names) else None
     damage_column = detect_damage_column(names, info.damage_fix_id if info else None)
     optional = [c for c in (class_column, fragment_column, damage_column) if c]
     if "mass" in names:

@@ -113,8 +113,8 @@ def _common(parser: argparse.ArgumentParser, case: bool = True) -> None:
     parser.add_argument("--density", type=_type_value, action="append", metavar="TYPE=KG_M3",
                         help="reference density of a type, for mass = density x dx^3 "
                         "(default: the run record's, which the deck takes from the material file)")
-    parser.add_argument("--class-column", help="ejecta class column (default: c_ej[2] or the "
-                        "only c_<ID>[2])")
+    parser.add_argument("--class-column", help="ejecta class column (default: ejecta_class, "
+                        "c_ej[2] in older dumps, or the only c_<ID>[2])")
     parser.add_argument("--reader", choices=("numpy", "mdanalysis"), default="numpy",
                         help="reader of positions/velocities (default numpy; mdanalysis only "
                         "for dumps without ITEM: TIME, see doc/analysis.md)")

@@ -18,6 +18,11 @@ Frame layout (LAMMPS `dump custom`, optionally with `dump_modify time yes` / `un
     [ITEM: UNITS / <style>] [ITEM: TIME / <t>] ITEM: TIMESTEP / <n> ITEM: NUMBER OF ATOMS / <N>
     ITEM: BOX BOUNDS ... / 3 lines ITEM: ATOMS <names...> / N lines of numbers
 
+Column names: a column asked for by its readable name (`ejecta_class`, `density`, ...; module
+`analysis.columns`) is found under its old LAMMPS name (`c_ej[2]`, `f_sph[1]`) in a dump of a run
+made before the deck named its columns, and the other way round; the frame holds it under the name
+asked for, and `frame[name]` finds a column under either name.
+
 Every problem (missing file, header out of order, a frame cut short, a value that is not a
 number, a row with too few values) raises `DumpFormatError` with the file name and the line (or
 byte offset) of the problem.
@@ -34,6 +39,7 @@ from typing import BinaryIO, Iterable, Iterator
 
 import numpy as np
 
+from analysis.columns import dump_alias, find_dump
 from analysis.progress import Progress
 
 __all__ = ["DumpFormatError", "DumpFrame", "iter_frames", "read_frame", "read_columns_header",
@@ -58,7 +64,16 @@ class DumpFrame:
     data: dict[str, np.ndarray]
 
     def __getitem__(self, name: str) -> np.ndarray:
-        return self.data[name]
+        """The column `name`, or the same column under its other name (analysis.columns)."""
+        if name in self.data:
+            return self.data[name]
+        other = dump_alias(name)
+        if other is not None and other in self.data:
+            return self.data[other]
+        raise KeyError(name)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.data or dump_alias(name) in self.data
 
     @property
     def natoms(self) -> int:
@@ -155,13 +170,19 @@ class _Reader:
                                   f"{header.strip()[:60]!r}")
         names = header.split()[2:]
         wanted = names if self.columns is None else self.columns
-        missing = [c for c in wanted if c not in names]
+        # each column asked for, found under its name or its alias (old or readable)
+        found = {c: find_dump(c, names) for c in wanted}
+        missing = [c + (f" (or {dump_alias(c)})" if dump_alias(c) else "")
+                   for c, f in found.items() if f is None]
         if missing:
             raise DumpFormatError(f"{self.path}: the dump has no column {', '.join(missing)} "
                                   f"(its columns: {' '.join(names)})")
-        selected = list(wanted) + [c for c in self.optional if c in names and c not in wanted]
-        data = self._atoms(natoms, timestep, names, selected)
-        return DumpFrame(timestep, time, box, selected, data)
+        for c in self.optional:
+            if c not in found and find_dump(c, names) is not None:
+                found[c] = find_dump(c, names)
+        selected = list(found)
+        data = self._atoms(natoms, timestep, names, list(dict.fromkeys(found.values())))
+        return DumpFrame(timestep, time, box, selected, {c: data[f] for c, f in found.items()})
 
     def _atoms(self, natoms: int, timestep: int, names: list[str], selected: list[str]):
         ncol = len(names)

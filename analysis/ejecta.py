@@ -1,7 +1,7 @@
 """Ejecta mass, front and rear, from the dump, and its cross-check against the log.
 
-With the class column of compute sph/ejecta (c_ej[2]: 0 target body, 1 front ejecta, 2 rear
-ejecta; see doc/compute_sph_ejecta.md) and the particle mass m_i of each atom's type
+With the class column of compute sph/ejecta (`ejecta_class`, c_ej[2] in older dumps: 0 target
+body, 1 front ejecta, 2 rear ejecta; see doc/compute_sph_ejecta.md) and the particle mass m_i of each atom's type
 (`analysis.case`: the log's `mass` commands, else reference density x dx^3):
 
     M_front = sum of m_i over class 1,  M_rear = sum over class 2,  M_target = sum over class 0.
@@ -13,10 +13,12 @@ or the petals at tens of m/s unlink from the plate late (the quick v3_t1 case on
 loses its crater lip, a ring of 2.8 mg of plate material at r = 1.0-1.8 mm moving off at a median
 55 m/s, between 11.7 and 12 us) and keep the total moving, while the fast part stops changing
 early (doc/results_3d.md, section Read-out time). Fragments: the number of distinct fragment IDs
-(c_ej[1]) of the class. `cross_check` compares these with the compute's thermo output at the
-frame's timestep: c_ej[2] (front mass), c_ej[4] (rear mass), c_ej[11] (target mass), c_ej[1] /
-c_ej[3] / c_ej[5] (front / rear / all fragments), and M_target + M_front + M_rear + lost mass
-c_ej[10] against the initial mass (c_ej[12], or the compute's log line), whichever the log has.
+(`fragment_id`, c_ej[1]) of the class. `cross_check` compares these with the compute's thermo
+output at the frame's timestep (the deck's names, analysis.columns; c_ej[k] in older logs):
+front_ejecta_mass, rear_ejecta_mass, target_mass (c_ej[2], [4], [11]), front_fragments /
+rear_fragments / all_fragments (c_ej[1], [3], [5]), and M_target + M_front + M_rear + lost_mass
+(c_ej[10]) against the initial mass (initial_mass, c_ej[12], or the compute's log line), whichever
+the log has; for a compute of another ID, its c_ID[k].
 
 Axisymmetric model: m_i is each ring's own mass (the dump's `mass` column), so the sums are the
 whole body's, as the compute's. A fragment there is a set of rings (one ring stands for a whole
@@ -30,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from analysis import columns
 from analysis.case import RZ_FRAGMENTS, AnalysisError, Case, needs_3d
 
 FAST_SPEED = 100.0    # m/s: ejecta faster than this are the fast part
@@ -118,8 +121,9 @@ def cross_check(case: Case, result: EjectaMasses | None = None) -> list[CheckRow
     if row is None:
         raise AnalysisError(f"{case.log}: no thermo row at timestep {step} (the dump frame's): "
                             f"print thermo at the dump interval")
-    cid = case.class_column[2:-3] if case.class_column else (case.log_info.compute_id or "ej")
-    c = lambda k: f"c_{cid}[{k}]"  # noqa: E731
+    cid = (columns.ejecta_compute_of(case.class_column) or case.log_info.compute_id
+           or columns.DECK_EJECTA)
+    c = lambda k: columns.ejecta_thermo(cid, k)  # noqa: E731
     rows = []
     pairs = [(2, "front ejecta mass (kg)", result.front), (4, "rear ejecta mass (kg)", result.rear),
              (11, "target mass (kg)", result.target)]
@@ -147,6 +151,8 @@ def cross_check(case: Case, result: EjectaMasses | None = None) -> list[CheckRow
         rows.append(CheckRow("target + ejecta + lost mass (kg) vs initial mass",
                              result.total + scale * row[c(10)], float(initial)))
     if not rows:
-        raise AnalysisError(f"{case.log}: the thermo output has no {c(2)} / {c(4)} columns of "
-                            f"compute sph/ejecta")
+        old = columns.thermo_alias(c(2)), columns.thermo_alias(c(4))
+        also = f" (or {old[0]} / {old[1]})" if all(old) else ""
+        raise AnalysisError(f"{case.log}: the thermo output has no {c(2)} / {c(4)} columns{also} "
+                            f"of compute sph/ejecta")
     return rows

@@ -3,6 +3,11 @@
 LAMMPS prints one table per `run`: a header line that starts with `Step` (or any thermo_style
 custom columns), rows of numbers, and a line `Loop time of ...` that closes the table. Warnings
 and other messages can appear between rows; they are skipped.
+
+Column names: a column is found by its readable name (`front_ejecta_mass`, `total_energy`, ...;
+module `analysis.columns`) in a log of a run made before the impact deck named its thermo columns
+(`c_ej[2]`, `f_sph[3]`), and the other way round: `run[name]`, `run.last(name)`, `name in run`.
+`columns` lists the names as the log has them.
 """
 from __future__ import annotations
 
@@ -12,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from analysis.columns import find_thermo, thermo_alias
 
 _LOOP = re.compile(r"^Loop time of ")
 
@@ -23,11 +30,30 @@ class ThermoRun:
     columns: list[str]
     data: dict[str, np.ndarray] = field(default_factory=dict)
 
+    def column(self, name: str) -> str | None:
+        """The log's name of the column `name` (itself or its alias), None if it has neither."""
+        return find_thermo(name, self.data)
+
+    def __contains__(self, name: str) -> bool:
+        return self.column(name) is not None
+
     def __getitem__(self, name: str) -> np.ndarray:
-        return self.data[name]
+        found = self.column(name)
+        if found is None:
+            raise KeyError(name)
+        return self.data[found]
 
     def last(self, name: str) -> float:
-        return float(self.data[name][-1])
+        return float(self[name][-1])
+
+    def row(self, index: int) -> dict[str, float]:
+        """The values of row `index` by column name, each under its alias too (analysis.columns)."""
+        values = {c: float(self.data[c][index]) for c in self.columns}
+        for c in self.columns:
+            other = thermo_alias(c)
+            if other is not None and other not in values:
+                values[other] = values[c]
+        return values
 
 
 def _parse_number(word: str) -> float:

@@ -22,10 +22,17 @@ option of the CLI; the default reader is `analysis.dumpio`, because MDAnalysis 2
 * The number of atoms must be the same in every frame (atoms lost through a fixed boundary
   break the frame offsets); frames are located by counting lines (natoms + 9 per frame).
 * It parses atom lines one by one in Python (~8 us per atom measured, ~100 s per frame of 13
-  million atoms, against ~1.3 us per atom for numpy's reader), and it does not read any other
-  column (f_ID[k], c_ID[k]).
+  million atoms, against ~1.3 us per atom for numpy's reader).
+* What it reads of a `dump custom` (MDAnalysis/coordinates/LAMMPS.py and topology/LAMMPSParser.py
+  of 2.4.2): `id` and `type` (the topology, both required), the positions from the first of
+  x y z, xs ys zs, xu yu zu, xsu ysu zsu that the header has, vx vy vz and fx fy fz when present.
+  It reads no other column, whatever its name: not the deck's readable per-atom columns
+  (`density`, `ejecta_class`, ... analysis.columns) nor older `f_ID[k]`, `c_ID[k]`, and not
+  `mass` either (every mass is guessed 1.0, also for the axisymmetric model's ring masses).
+  Those columns come from `analysis.dumpio` here, under the names the analysis asks for.
 So it serves only for a dump without TIME/UNITS items and with a constant number of atoms,
-and then gives the same numbers as `analysis.dumpio` to float32 precision.
+and then gives the same numbers as `analysis.dumpio` to float32 precision. The readable column
+names change nothing in what MDAnalysis reads: no column is renamed or dropped for it.
 """
 from __future__ import annotations
 
@@ -49,10 +56,12 @@ def mdanalysis_problems(path: str | Path) -> list[str]:
         problems.append("the frames start with ITEM: TIME or ITEM: UNITS (dump_modify time/units "
                         "yes), which MDAnalysis' DumpReader does not skip")
     if b"ITEM: ATOMS" in [h[:11] for h in head]:
-        names = [h for h in head if h.startswith(b"ITEM: ATOMS")][0].decode().split()[2:]
-        if not {"x", "y", "z"} <= set(names) and not {"xu", "yu", "zu"} <= set(names):
-            problems.append("no x y z columns")
-        if not {"vx", "vy", "vz"} <= set(names):
+        names = set([h for h in head if h.startswith(b"ITEM: ATOMS")][0].decode().split()[2:])
+        if not {"id", "type"} <= names:
+            problems.append("no id and type columns (MDAnalysis' topology needs both)")
+        if not any({f"x{s}", f"y{s}", f"z{s}"} <= names for s in ("", "s", "u", "su")):
+            problems.append("no x y z columns (nor xs, xu, xsu ...)")
+        if not {"vx", "vy", "vz"} <= names:
             problems.append("no vx vy vz columns")
     return problems
 

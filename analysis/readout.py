@@ -20,10 +20,10 @@ is reported with the rate at which it still moves.
 
 The crater, hole and ejecta masses come from the frames' analysis (the same functions as
 `analysis all`); the largest fragment from compute sph/ejecta's thermo row at the frame's step
-(c_ej[6]), absent when the log has no such row.
+(largest_fragment_mass, c_ej[6] in older logs), absent when the log has no such row.
 
 The axisymmetric model is judged without the largest fragment: its fragments are sets of rings
-(analysis.case.RZ_FRAGMENTS), so c_ej[6] is not a fragment's mass; the judgment lists it under
+(analysis.case.RZ_FRAGMENTS), so largest_fragment_mass is not a fragment's mass; the judgment lists it under
 `needs_3d` with the reason instead, and the case is converged when the other quantities are.
 """
 from __future__ import annotations
@@ -137,7 +137,7 @@ def frame_answers(case: Case, crater_options: dict | None = None) -> dict[str, f
     crater = measure_crater(case, **(crater_options or {})).summary()
     masses = ejecta_masses(case).summary()
     row = case.log_info.thermo_row(case.frame.timestep) if case.log_info else None
-    fragment = row.get("c_ej[6]") if row and not case.axisymmetric else None
+    fragment = row.get("largest_fragment_mass") if row and not case.axisymmetric else None
     return {"crater_diameter_mm": crater.get("crater_diameter_mm"),
             "hole_diameter_mm": crater.get("hole_diameter_mm"),
             "front_ejecta_mass_mg": masses["front_ejecta_mass_mg"],

@@ -29,15 +29,17 @@ def summarise(log_path: str, dump_path: str | None = None) -> list[tuple[str, st
     rows = [(answer("time_us").title(), f"{thermo.last('Time') * 1e6:.3f}"),
             ("steps", f"{int(thermo.last('Step'))}"),
             ("particles", f"{int(thermo.last('Atoms'))}")]
-    if "f_sph[3]" in thermo.columns:
-        total = thermo["f_sph[3]"]
-        rows += [("kinetic energy at start (J)", f"{thermo['f_sph[2]'][0]:.4g}"),
-                 ("internal energy at end (J)", f"{thermo.last('f_sph[1]'):.4g}"),
+    # the deck's thermo names (analysis.columns; a log of an older run has f_sph[1..3], c_pmax,
+    # c_epsmax, which the thermo table also finds under these names)
+    if "total_energy" in thermo:
+        total = thermo["total_energy"]
+        rows += [("kinetic energy at start (J)", f"{thermo['kinetic_energy'][0]:.4g}"),
+                 ("internal energy at end (J)", f"{thermo.last('internal_energy'):.4g}"),
                  ("total energy drift (%)", f"{100 * (total[-1] - total[0]) / total[0]:+.3f}")]
-    if "c_pmax" in thermo.columns:
-        rows.append(("peak pressure (GPa)", f"{thermo['c_pmax'].max() / 1e9:.1f}"))
-    if "c_epsmax" in thermo.columns:
-        rows.append(("max plastic strain", f"{thermo.last('c_epsmax'):.2f}"))
+    if "max_pressure" in thermo:
+        rows.append(("peak pressure (GPa)", f"{thermo['max_pressure'].max() / 1e9:.1f}"))
+    if "max_plastic_strain" in thermo:
+        rows.append(("max plastic strain", f"{thermo.last('max_plastic_strain'):.2f}"))
     if dump_path:
         frame = read_last_frame(dump_path)
         weights = None

@@ -41,8 +41,11 @@ DECK = REPO / "examples" / "impact" / "in.impact"
 _LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps")
 _NLOCAL = re.compile(r"^Nlocal:\s+([0-9.eE+-]+) ave\s+([0-9.eE+-]+) max\s+([0-9.eE+-]+) min")
 # thermo columns compared between the variants: energies, failed particles, ejecta
-ANSWERS = ("f_sph[1]", "f_sph[2]", "f_sph[3]", "f_damage", "c_ej[2]", "c_ej[4]", "c_ej[5]",
-           "c_ej[6]", "c_ej[7]")
+# (the impact deck's names, analysis/columns.py; a log of an older run has them as f_sph[1..3],
+# f_damage, c_ej[2], [4], [5], [6], [7], which the thermo table finds under these names)
+ANSWERS = ("internal_energy", "kinetic_energy", "total_energy", "failed_particles",
+           "front_ejecta_mass", "rear_ejecta_mass", "all_fragments", "largest_fragment_mass",
+           "largest_fragment_diameter")
 
 
 @dataclass
@@ -87,7 +90,7 @@ def run_case(balance: str, repeat: int, args, logdir: Path) -> BalanceRun:
         elif (m := _NLOCAL.match(line)) and float(m.group(1)) > 0:
             result.imbalance.append(float(m.group(2)) / float(m.group(1)))
     last = read_thermo(log)[-1]
-    result.final = {c: float(last.last(c)) for c in ANSWERS if c in last.columns}
+    result.final = {c: float(last.last(c)) for c in ANSWERS if c in last}
     shutil.rmtree(work)
     return result
 

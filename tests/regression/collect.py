@@ -4,8 +4,11 @@
 
 From the analysis (<folder>/analysis/answers.json, `python3 -m analysis all`): front crater
 diameter, perforated, hole diameter. From the compute's last thermo row of log.lammps (compute
-sph/ejecta `ej`): front and rear ejecta mass and the largest fragment mass (c_ej[2], c_ej[4],
-c_ej[6], kg -> mg), the lost mass (c_ej[10]) and the number of failed particles.
+sph/ejecta `ej`): front and rear ejecta mass and the largest fragment mass
+(front_ejecta_mass, rear_ejecta_mass, largest_fragment_mass, kg -> mg), the lost mass
+(lost_mass) and the number of failed particles (failed_particles); a log of an older run has them
+as c_ej[2], c_ej[4], c_ej[6], c_ej[10] and f_damage, which the thermo table finds under the same
+names (analysis/columns.py).
 
     rz_answers(folder) -> the same for an axisymmetric case (tests/regression/rz_reference.json)
 
@@ -43,17 +46,16 @@ def answers(folder: str | Path) -> dict[str, object]:
     folder = Path(folder)
     analysed = json.loads((folder / "analysis" / "answers.json").read_text())
     last = read_thermo(folder / "log.lammps")[-1]
-    row = {name: last.last(name) for name in last.columns}
     result = {
         "crater_diameter_mm": analysed.get("crater_diameter_mm"),
         "perforated": bool(analysed.get("perforated")),
         "hole_diameter_mm": analysed.get("hole_diameter_mm"),
-        "front_ejecta_mass_mg": row["c_ej[2]"] * MG,
-        "rear_ejecta_mass_mg": row["c_ej[4]"] * MG,
-        "largest_fragment_mass_mg": row["c_ej[6]"] * MG,
-        "lost_mass_mg": row["c_ej[10]"] * MG,
-        "failed_particles": int(row["f_damage"]),
-        "time_us": row["Time"] * 1e6,
+        "front_ejecta_mass_mg": last.last("front_ejecta_mass") * MG,
+        "rear_ejecta_mass_mg": last.last("rear_ejecta_mass") * MG,
+        "largest_fragment_mass_mg": last.last("largest_fragment_mass") * MG,
+        "lost_mass_mg": last.last("lost_mass") * MG,
+        "failed_particles": int(last.last("failed_particles")),
+        "time_us": last.last("Time") * 1e6,
     }
     for key, value in result.items():
         if isinstance(value, float) and math.isnan(value):
