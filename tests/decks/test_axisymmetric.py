@@ -269,7 +269,7 @@ def final_by_initial_site(directory):
     order_first = np.lexsort((np.round(first["y"] / 1e-7), np.round(first["x"] / 1e-7)))
     site_of_id = dict(zip(first["id"][order_first], range(len(order_first))))
     order = np.argsort([site_of_id[i] for i in last["id"]])
-    return {c: last[c][order] for c in ("x", "y", "vx", "vy", "f_sph[1]", "f_sph[2]")}
+    return {c: last[c][order] for c in ("x", "y", "vx", "vy", "density", "pressure")}
 
 
 def test_impact_deck_on_1_and_2_ranks_and_after_a_restart(tmp_path):

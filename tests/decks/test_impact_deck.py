@@ -1,7 +1,9 @@
 """examples/impact/in.impact (the study's matrix deck) on a tiny plate: it runs to the target
-simulated time and prints the ejecta columns; a run stopped after two restart intervals and resumed
-from its restart file (-var resume yes) ends in the same state as the uninterrupted run; and
-scripts/run_matrix.py --dry-run lists the 15 cases and skips a case marked done."""
+simulated time and prints the ejecta columns; its dump and thermo columns have the readable names
+of analysis/columns.py and the dump loads in plain MDAnalysis; a run stopped after two restart
+intervals and resumed from its restart file (-var resume yes) ends in the same state as the
+uninterrupted run; and scripts/run_matrix.py --dry-run lists the 15 cases and skips a case marked
+done."""
 from __future__ import annotations
 
 import csv
@@ -14,6 +16,7 @@ import sys
 import numpy as np
 import pytest
 
+from analysis import columns
 from analysis.case import load_case
 from analysis.dumpio import iter_dump, read_last_frame
 from analysis.lammps_log import parse_thermo
@@ -24,9 +27,14 @@ RUNNER = REPO / "scripts" / "run_matrix.py"
 # quick resolution at dx 0.1 mm on a 2 mm plate: 4908 particles, about 160 steps
 TINY = {"resolution": "quick", "dx": 0.1, "side": 2, "thickness": 1, "speed": 5, "time": 0.25,
         "every": 20, "dumpevery": 40, "restartevery": 40, "digits": 17, "potentials": POTENTIALS}
-EJECTA = [f"c_ej[{k}]" for k in range(1, 13)]
-COLUMNS = ("id type x y z vx vy vz f_sph[1] f_sph[2] f_sph[3] f_sph[4] f_sph[6] f_sph[8] "
-           "c_ej[1] c_ej[2] f_damage[1]").split()
+EJECTA = ["front_fragments", "front_ejecta_mass", "rear_fragments", "rear_ejecta_mass",
+          "all_fragments", "largest_fragment_mass", "largest_fragment_diameter", "ejecta_momentum",
+          "ejecta_kinetic_energy", "lost_mass", "target_mass", "initial_mass"]
+COLUMNS = ("id type x y z vx vy vz density pressure temperature plastic_strain von_mises_stress "
+           "smoothing_length fragment_id ejecta_class damage").split()
+THERMO = ("Step Time Dt Atoms CPU internal_energy kinetic_energy total_energy max_pressure "
+          "max_plastic_strain failed_particles").split() + EJECTA + ["softening_particles",
+                                                                    "fracture_energy"]
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
@@ -67,11 +75,13 @@ def test_tiny_case_reaches_its_time_and_prints_the_ejecta(uninterrupted):
     assert (last["Atoms"] == 4908).all()
     # before contact the sphere is the one front-ejecta fragment; mass bookkeeping of the compute
     sphere = 498 * 2785.0 * 1e-12
-    assert first["c_ej[1]"][0] == 1 and first["c_ej[2]"][0] == pytest.approx(sphere, rel=1e-9)
-    total = last["c_ej[2]"] + last["c_ej[4]"] + last["c_ej[10]"] + last["c_ej[11]"]
-    np.testing.assert_allclose(total, last["c_ej[12]"], rtol=1e-9)
-    assert last["c_ej[12]"][0] == pytest.approx(4410 * 2703.0e-12 + sphere, rel=1e-9)
-    assert last["c_ej[10]"].max() == 0.0
+    assert first["front_fragments"][0] == 1
+    assert first["front_ejecta_mass"][0] == pytest.approx(sphere, rel=1e-9)
+    total = (last["front_ejecta_mass"] + last["rear_ejecta_mass"] + last["lost_mass"]
+             + last["target_mass"])
+    np.testing.assert_allclose(total, last["initial_mass"], rtol=1e-9)
+    assert last["initial_mass"][0] == pytest.approx(4410 * 2703.0e-12 + sphere, rel=1e-9)
+    assert last["lost_mass"].max() == 0.0
     # the compute got the geometry's surfaces and initial mass
     assert "plate surfaces -0.001 -0.0001" in (workdir / "log.lammps").read_text()
     # dumps: step 0, every 40 steps, and the final step; restart files; the done marker
@@ -89,8 +99,36 @@ def test_tiny_case_reaches_its_time_and_prints_the_ejecta(uninterrupted):
     assert len(restarts) == 2            # the last two are kept
 
 
+def atoms_headers(dump):
+    """The column names of every frame's ITEM: ATOMS line, as the file has them."""
+    return [line.split()[2:] for line in dump.read_text().splitlines()
+            if line.startswith("ITEM: ATOMS")]
+
+
+def thermo_headers(log):
+    """The words of every thermo header line of the log, as LAMMPS printed them."""
+    return [line.split() for line in log.read_text().splitlines()
+            if line.split()[:2] == ["Step", "Time"]]
+
+
+def test_dump_and_thermo_columns_have_readable_names(uninterrupted):
+    """Every frame's header (the final frame's `dump fin` too) and every thermo table of the log
+    have the names of analysis/columns.py, not LAMMPS' f_sph[k], c_ej[k], f_damage[k]."""
+    workdir, _ = uninterrupted
+    headers = atoms_headers(workdir / "dump.impact")
+    assert len(headers) == len(frame_steps(workdir / "dump.impact")) >= 3
+    assert all(h == COLUMNS for h in headers), headers[-1]
+    assert COLUMNS[8:] == [c.name for c in columns.DUMP]
+    tables = thermo_headers(workdir / "log.lammps")
+    assert len(tables) >= 2 and all(t == THERMO for t in tables), tables[-1]
+    assert THERMO[5:] == [c.name for c in columns.THERMO]
+    assert not any("[" in word for t in tables for word in t)
+
+
 def test_deck_dump_loads_in_mdanalysis(uninterrupted):
-    # Debian's MDAnalysis 2.4 reads the deck's dump as it is: every frame, positions as dumped
+    """Debian's MDAnalysis 2.4 reads the deck's dump as it is, with no edit and no option but
+    the format: every frame, atom IDs, types, positions as dumped (less the box's lower corner)
+    and velocities."""
     import MDAnalysis
     workdir, _ = uninterrupted
     frames = list(iter_dump(workdir / "dump.impact"))
@@ -99,10 +137,44 @@ def test_deck_dump_loads_in_mdanalysis(uninterrupted):
     ts = universe.trajectory[-1]
     last = frames[-1]
     assert ts.data["step"] == last.timestep and ts.n_atoms == last.natoms
-    order = np.argsort(universe.atoms.ids)
+    by_id = np.argsort(last["id"])
+    assert np.array_equal(universe.atoms.ids, last["id"][by_id].astype(int))   # sorted by ID
+    assert sorted(set(universe.atoms.types)) == ["1", "2"]
+    assert list(universe.atoms.types) == [str(int(t)) for t in last["type"][by_id]]
     lower = last.box[:, 0]           # MDAnalysis 2.4 moves the box's lower corner to the origin
-    expected = np.column_stack([last[c] for c in "xyz"])[np.argsort(last["id"])] - lower
-    np.testing.assert_allclose(universe.atoms.positions[order], expected, rtol=1e-6, atol=1e-9)
+    expected = np.column_stack([last[c] for c in "xyz"])[by_id] - lower
+    np.testing.assert_allclose(universe.atoms.positions, expected, rtol=1e-6, atol=1e-9)
+    assert ts.has_velocities
+    velocities = np.column_stack([last[c] for c in ("vx", "vy", "vz")])[by_id]
+    np.testing.assert_allclose(ts.velocities, velocities, rtol=1e-6, atol=1e-3)
+    assert np.abs(velocities).max() > 1000.0
+    # and the analysis' MDAnalysis reader gives the numpy reader's answers' inputs
+    mda, numpy_case = load_case(workdir, reader="mdanalysis"), load_case(workdir)
+    order = np.argsort(numpy_case.frame["id"])
+    for column in ("ejecta_class", "fragment_id", "damage"):
+        assert np.array_equal(mda.frame[column], numpy_case.frame[column][order]), column
+
+
+def test_axisymmetric_deck_names_its_columns_and_loads_in_mdanalysis(tmp_path):
+    """A few steps of the axisymmetric model: its dump adds the ring masses as `mass` (LAMMPS'
+    name, OVITO's Mass), and MDAnalysis reads it as it is (every mass guessed 1: it reads no
+    mass column)."""
+    import MDAnalysis
+    lmp(tmp_path, {"symmetry": "axisymmetric", "time": 0.02, "every": 5, "dumpevery": 5,
+                   "potentials": POTENTIALS})
+    headers = atoms_headers(tmp_path / "dump.impact")
+    assert len(headers) >= 2 and all(h == COLUMNS + ["mass"] for h in headers), headers[-1]
+    assert all(t == THERMO for t in thermo_headers(tmp_path / "log.lammps"))
+    last = read_last_frame(tmp_path / "dump.impact")
+    universe = MDAnalysis.Universe(str(tmp_path / "dump.impact"), format="LAMMPSDUMP")
+    ts = universe.trajectory[-1]
+    assert ts.data["step"] == last.timestep and ts.n_atoms == last.natoms
+    by_id = np.argsort(last["id"])
+    np.testing.assert_allclose(ts.positions[:, 1], (last["y"] - last.box[1, 0])[by_id],
+                               rtol=1e-6, atol=1e-9)
+    np.testing.assert_allclose(ts.velocities[:, 1], last["vy"][by_id], rtol=1e-6, atol=1e-3)
+    assert (universe.atoms.masses == 1.0).all() and last["mass"].std() > 0
+    assert load_case(tmp_path).axisymmetric
 
 
 def test_stopped_run_resumes_to_the_same_final_state(uninterrupted, tmp_path):
@@ -123,13 +195,16 @@ def test_stopped_run_resumes_to_the_same_final_state(uninterrupted, tmp_path):
     xa = np.column_stack([a[c] for c in "xyz"])
     xb = np.column_stack([b[c] for c in "xyz"])
     assert np.abs(xa - xb).max() <= 1e-9 * np.abs(xa).max()
-    for column in ("vx", "vy", "vz", "f_sph[1]", "f_sph[4]", "f_damage[1]"):
+    for column in ("vx", "vy", "vz", "density", "plastic_strain", "damage"):
         scale = max(np.abs(a[column]).max(), 1e-30)
         assert np.abs(a[column] - b[column]).max() <= 1e-6 * scale, column
     # one dump with the same frames (none twice), one log with both parts
     assert frame_steps(tmp_path / "dump.impact") == frame_steps(reference / "dump.impact")
     log = (tmp_path / "log.lammps").read_text()
     assert "impact: stopped after 2 chunks" in log and "impact: reached t = " in log
+    # the resumed part names its columns as the first one
+    assert all(h == COLUMNS for h in atoms_headers(tmp_path / "dump.impact"))
+    assert all(t == THERMO for t in thermo_headers(tmp_path / "log.lammps"))
 
 
 def test_resume_with_other_geometry_is_refused(uninterrupted, tmp_path):
@@ -260,17 +335,19 @@ def test_quarter_and_half_models_are_the_full_model_on_their_lattice(tmp_path):
         assert run.last("Atoms") * parts == full.last("Atoms")
         assert f"symmetry {name}" in (tmp_path / name / "impact.done").read_text()
         assert f"sph/ejecta: symmetry {name}" in output
-        for column in ("c_ej[2]", "c_ej[4]", "c_ej[11]", "c_ej[12]"):
-            np.testing.assert_allclose(run[column], full[column], rtol=1e-9, atol=1e-9 * full.last("c_ej[12]"),
+        for column in ("front_ejecta_mass", "rear_ejecta_mass", "target_mass", "initial_mass"):
+            np.testing.assert_allclose(run[column], full[column], rtol=1e-9,
+                                       atol=1e-9 * full.last("initial_mass"),
                                        err_msg=f"{name} {column}")
-        for column in ("c_ej[1]", "c_ej[3]", "c_ej[5]"):
+        for column in ("front_fragments", "rear_fragments", "all_fragments"):
             np.testing.assert_array_equal(run[column], full[column], err_msg=f"{name} {column}")
-        np.testing.assert_allclose(parts * run["f_sph[3]"], full["f_sph[3]"], rtol=1e-9)
-        np.testing.assert_allclose(parts * run["f_damage"], full["f_damage"], rtol=0)
-        total = run["c_ej[2]"] + run["c_ej[4]"] + run["c_ej[10]"] + run["c_ej[11]"]
-        np.testing.assert_allclose(total, run["c_ej[12]"], rtol=1e-12)
+        np.testing.assert_allclose(parts * run["total_energy"], full["total_energy"], rtol=1e-9)
+        np.testing.assert_allclose(parts * run["failed_particles"], full["failed_particles"], rtol=0)
+        total = (run["front_ejecta_mass"] + run["rear_ejecta_mass"] + run["lost_mass"]
+                 + run["target_mass"])
+        np.testing.assert_allclose(total, run["initial_mass"], rtol=1e-12)
     # the projectile has hit: there is damage and ejecta to compare
-    assert full.last("f_damage") > 0
+    assert full.last("failed_particles") > 0
 
 
 @pytest.mark.parametrize("variables, message", [

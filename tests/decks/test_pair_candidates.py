@@ -39,10 +39,10 @@ def first_difference(a, b):
 
 
 def failed_count(frame):
-    # the deck's dump ends with the failed flag (f_damage[1] is the damage, the last column)
+    # the particles with damage 1 (the deck's column `damage`, f_damage[1] of fix sph/damage)
     lines = frame.splitlines()
     header = next(n for n, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    damage = lines[header].split()[2:].index("f_damage[1]")
+    damage = lines[header].split()[2:].index("damage")
     rows = lines[header + 1:]
     return sum(float(row.split()[damage]) >= 1.0 for row in rows)
 
