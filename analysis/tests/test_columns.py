@@ -180,6 +180,26 @@ def test_identical_answers_with_either_names(cases, name):
     assert table == summarise(str(cases[name] / "log.lammps"), str(cases[name] / "dump.impact"))
 
 
+@pytest.mark.filterwarnings("ignore:divide by zero")
+def test_a_run_resumed_with_the_naming_deck(cases, tmp_path):
+    """A run begun before the deck named its columns and resumed with it: its dump's first frame
+    and first thermo table have the old names, the frames and tables it appended the new ones."""
+    old, new = (cases[k] / "dump.impact" for k in ("old", "new"))
+    first = old.read_text().split("ITEM: TIME\n")[1]
+    last = new.read_text().split("ITEM: TIME\n")[2]
+    folder = tmp_path / "v5_t1"
+    folder.mkdir()
+    (folder / "dump.impact").write_text("ITEM: TIME\n" + first + "ITEM: TIME\n" + last)
+    log = (cases["new"] / "log.lammps").read_text()
+    (folder / "log.lammps").write_text((cases["old"] / "log.lammps").read_text()
+                                       + log[re.search(r"^\s*Step\s", log, re.M).start():])
+    headers = [l.split()[2:] for l in (folder / "dump.impact").read_text().splitlines()
+               if l.startswith("ITEM: ATOMS")]
+    assert headers[0] == OLD_DUMP and headers[1][8:] == [c.name for c in columns.DUMP]
+    assert len(parse_thermo((folder / "log.lammps").read_text())) == 2
+    _same(analyse(load_case(cases["old"])), analyse(load_case(folder)))
+
+
 def test_regression_collector_reads_either_names(cases, tmp_path):
     spec = importlib.util.spec_from_file_location("collect", REPO / "tests" / "regression" /
                                                   "collect.py")
