@@ -96,7 +96,7 @@ class LogInfo:
 
     def thermo_row(self, step: int) -> dict[str, float] | None:
         """Values of the last thermo row printed at timestep `step` (None if there is none), each
-        under its readable and its old name (analysis.columns: `front_ejecta_mass` and `c_ej[2]`)."""
+        under its readable and its old name (analysis.columns: `front_ejecta_mass`, `c_ej[2]`)."""
         for run in reversed(self.thermo):
             if "Step" not in run.columns:
                 continue

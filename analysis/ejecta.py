@@ -1,8 +1,8 @@
 """Ejecta mass, front and rear, from the dump, and its cross-check against the log.
 
 With the class column of compute sph/ejecta (`ejecta_class`, c_ej[2] in older dumps: 0 target
-body, 1 front ejecta, 2 rear ejecta; see doc/compute_sph_ejecta.md) and the particle mass m_i of each atom's type
-(`analysis.case`: the log's `mass` commands, else reference density x dx^3):
+body, 1 front ejecta, 2 rear ejecta; see doc/compute_sph_ejecta.md) and the particle mass m_i
+of each atom's type (`analysis.case`: the log's `mass` commands, else reference density x dx^3):
 
     M_front = sum of m_i over class 1,  M_rear = sum over class 2,  M_target = sum over class 0.
 

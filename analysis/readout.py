@@ -23,8 +23,9 @@ The crater, hole and ejecta masses come from the frames' analysis (the same func
 (largest_fragment_mass, c_ej[6] in older logs), absent when the log has no such row.
 
 The axisymmetric model is judged without the largest fragment: its fragments are sets of rings
-(analysis.case.RZ_FRAGMENTS), so largest_fragment_mass is not a fragment's mass; the judgment lists it under
-`needs_3d` with the reason instead, and the case is converged when the other quantities are.
+(analysis.case.RZ_FRAGMENTS), so largest_fragment_mass is not a fragment's mass; the judgment
+lists it under `needs_3d` with the reason instead, and the case is converged when the other
+quantities are.
 """
 from __future__ import annotations
 

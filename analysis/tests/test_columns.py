@@ -5,7 +5,6 @@ in both; the readers find a column under either name."""
 import importlib.util
 import json
 import re
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -16,7 +15,7 @@ from analysis import columns
 from analysis.case import load_case
 from analysis.dumpio import DumpFormatError, read_frame, read_last_frame
 from analysis.lammps_log import parse_thermo
-from analysis.mda_reader import mdanalysis_problems, read_frame_mdanalysis
+from analysis.mda_reader import mdanalysis_problems
 from analysis.pipeline import analyse
 from analysis.readout import frame_answers
 from analysis.summary import summarise
@@ -67,7 +66,8 @@ def test_names_are_snake_case_and_unique():
     lammps = {"id", "type", "x", "y", "z", "vx", "vy", "vz", "mass", "Step", "Time", "Dt", "Atoms",
               "CPU"}
     assert not lammps & {c.name for c in columns.DUMP + columns.THERMO}
-    assert columns.dump_alias("density") == "f_sph[1]" and columns.dump_alias("f_sph[1]") == "density"
+    assert columns.dump_alias("density") == "f_sph[1]"
+    assert columns.dump_alias("f_sph[1]") == "density"
     assert columns.thermo_alias("f_sph[1]") == "internal_energy"
     assert columns.dump_alias("x") is None and columns.thermo_alias("Time") is None
 
@@ -78,7 +78,8 @@ def _deck_columns(data: dict, damage: float = 0.0) -> dict:
     """The deck's other per-atom columns (old names) for particles() data."""
     n = len(data["x"])
     rng = np.random.default_rng(n)
-    return dict(data, **{"f_sph[2]": rng.uniform(-1e8, 1e9, n), "f_sph[3]": rng.uniform(300, 900, n),
+    return dict(data, **{"f_sph[2]": rng.uniform(-1e8, 1e9, n),
+                         "f_sph[3]": rng.uniform(300, 900, n),
                          "f_sph[4]": rng.uniform(0, 2, n), "f_sph[6]": rng.uniform(0, 3e8, n),
                          "f_sph[8]": np.full(n, 1.2 * DX),
                          "f_damage[1]": np.where(data["c_ej[2]"] > 0, 1.0, damage)})

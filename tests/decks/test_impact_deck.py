@@ -342,7 +342,8 @@ def test_quarter_and_half_models_are_the_full_model_on_their_lattice(tmp_path):
         for column in ("front_fragments", "rear_fragments", "all_fragments"):
             np.testing.assert_array_equal(run[column], full[column], err_msg=f"{name} {column}")
         np.testing.assert_allclose(parts * run["total_energy"], full["total_energy"], rtol=1e-9)
-        np.testing.assert_allclose(parts * run["failed_particles"], full["failed_particles"], rtol=0)
+        np.testing.assert_allclose(parts * run["failed_particles"], full["failed_particles"],
+                                   rtol=0)
         total = (run["front_ejecta_mass"] + run["rear_ejecta_mass"] + run["lost_mass"]
                  + run["target_mass"])
         np.testing.assert_allclose(total, run["initial_mass"], rtol=1e-12)
