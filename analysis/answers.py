@@ -140,5 +140,9 @@ def summary_lines(values: dict, keys: tuple[str, ...] = SUMMARY) -> str:
     """`  <label (unit)>  <value>` lines of the answers `keys` (aligned; the demo's output)."""
     titles = [answer(k).title() for k in keys]
     width = max(len(t) for t in titles)
-    return "".join(f"  {t:<{width}}  {answer(k).format(values.get(k))}\n"
+    # an answer the model cannot give (the axisymmetric model's scars) says so, not "-"
+    refused = values.get("needs_3d") or {}
+    return "".join(f"  {t:<{width}}  "
+                   + ("needs 3D (axisymmetric model)" if k in refused and values.get(k) is None
+                      else answer(k).format(values.get(k))) + "\n"
                    for k, t in zip(keys, titles))

@@ -107,3 +107,20 @@ def test_answers_command_prints_the_summary_as_the_readme_quotes_it(tmp_path, ca
     assert "  largest front witness-plate scar (mm)   0.813" in lines
     assert "  largest rear witness-plate scar (mm)    -" in lines
     assert lines[-1] == "  rear debris mean axial velocity (km/s)  0.52"
+
+
+def test_answers_command_says_needs_3d_for_what_the_axisymmetric_model_cannot_give(tmp_path,
+                                                                                    capsys):
+    """An axisymmetric case's scars are null in answers.json with a reason under needs_3d: the
+    summary says "needs 3D", not "-" (which reads as "none reached the plate")."""
+    reason = "the ejecta of the axisymmetric model are rings: the scars need the 3D model"
+    values = {"case": "v5_t2", "impact_speed_km_s": 5.0, "thickness_mm": 2.0, "time_us": 10.0,
+              "front_wp_largest_scar_mm": None, "rear_wp_largest_scar_mm": None,
+              "needs_3d": {"front_wp_largest_scar_mm": reason, "rear_wp_largest_scar_mm": reason}}
+    (tmp_path / "v5_t2" / "analysis").mkdir(parents=True)
+    (tmp_path / "v5_t2" / "analysis" / "answers.json").write_text(json.dumps(values))
+    assert main(["answers", str(tmp_path / "v5_t2")]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert "  largest front witness-plate scar (mm)   needs 3D (axisymmetric model)" in lines
+    assert "  largest rear witness-plate scar (mm)    needs 3D (axisymmetric model)" in lines
+    assert "  rear debris leading edge (km/s)         -" in lines
