@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Run the whole test suite through ctest: GoogleTest unit tests of the physics, LAMMPS deck tests
 # (serial and on 2 MPI ranks) and pytest tests of analysis/. Sets everything up first (cached).
-# Extra arguments go to ctest, e.g. `scripts/test.sh -L unit` or `scripts/test.sh -R restart`.
+# Extra arguments go to ctest, e.g. `scripts/test.sh -L fast` (the fast tier, about 2 minutes),
+# `scripts/test.sh -L unit` or `scripts/test.sh -R restart`.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="${SPH_IMPACT_BUILD_DIR:-$repo/build}"

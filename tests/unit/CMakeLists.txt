@@ -19,3 +19,6 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 gtest_discover_tests(sphimpact_unit_tests PROPERTIES LABELS unit)
+# and all of them in the fast tier (tests/CMakeLists.txt): a directory's labels go to its every
+# test (gtest_discover_tests' PROPERTIES would split a list of labels)
+set_property(DIRECTORY PROPERTY LABELS fast)
