@@ -6,6 +6,17 @@ add_subdirectory(unit)
 set(SPH_IMPACT_PYTHON /usr/bin/python3 CACHE FILEPATH
   "Python with Debian's numpy, scipy, matplotlib, MDAnalysis and pytest")
 
+# Every pytest run: -rsxX lists its skipped, xfailed and xpassed tests with their reasons, and the
+# JUnit file in <build>/pytest/ lets scripts/test.sh print them after ctest (tests/pytest_summary.py),
+# where ctest --output-on-failure shows no output of a passing test.
+set(SPH_IMPACT_PYTEST_RESULTS ${PROJECT_BINARY_DIR}/pytest)
+file(MAKE_DIRECTORY ${SPH_IMPACT_PYTEST_RESULTS})
+function(sph_impact_pytest name)
+  add_test(NAME ${name}
+    COMMAND ${SPH_IMPACT_PYTHON} -m pytest -q -rsxX -p no:cacheprovider
+            --junitxml=${SPH_IMPACT_PYTEST_RESULTS}/${name}.xml -o junit_suite_name=${name} ${ARGN})
+endfunction()
+
 # The fast tier, `ctest -L fast -j 2` or `scripts/test.sh -L fast`: the unit tests, the analysis
 # pytest and the deck tests below, about 105 s on 2 idle cores, for development beside the full
 # suite (about 500 s). Chosen by each test's time in the full suite on 2 idle cores (ctest -j 2,
@@ -33,8 +44,7 @@ set(SPH_IMPACT_FAST_DECK_TESTS
   bad_input)        # 18.5
 
 # pytest tests of analysis/ (no LAMMPS needed)
-add_test(NAME analysis_pytest
-  COMMAND ${SPH_IMPACT_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/analysis/tests)
+sph_impact_pytest(analysis_pytest ${PROJECT_SOURCE_DIR}/analysis/tests)
 set_tests_properties(analysis_pytest PROPERTIES LABELS "python;fast"
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}")
 
@@ -48,8 +58,7 @@ if(TARGET sphimpactplugin)
   endforeach()
   foreach(test_file ${deck_tests})
     get_filename_component(name ${test_file} NAME_WE)
-    add_test(NAME deck_${name}
-      COMMAND ${SPH_IMPACT_PYTHON} -m pytest -q -p no:cacheprovider ${test_file})
+    sph_impact_pytest(deck_${name} ${test_file})
     set(labels deck)
     set(processors 1)
     file(STRINGS ${test_file} mpi_marker REGEX "^# ctest: mpi")
