@@ -94,10 +94,12 @@ def test_axial_momentum_of_a_free_impact_is_conserved(tmp_path):
     thermo = run_ok(rz_impact(steps=1500), tmp_path).thermo[0]
     pz = thermo["c_pz"]
     assert np.abs(pz - pz[0]).max() <= 1e-12 * abs(pz[0])
-    # the energy changes by the time-integration error only (no number of the code's own earlier
-    # runs: a bound that the quick spacing's measured drift, 4e-4, stays under)
+    # the energy changes by the time-integration error only: measured 7.2e-5 (commit eb1f769,
+    # `pytest -s test_axisymmetric.py -k axial_momentum_of_a_free`); bound 5 x that
     total = thermo["f_sph[3]"]
-    assert np.abs(total - total[0]).max() <= 2e-3 * total[0]
+    drift = np.abs(total - total[0]).max() / total[0]
+    print(f"energy drift {drift:.3e}")
+    assert drift <= 3.5e-4
 
 
 # ---------------------------------------------------------------- breathing of a ring and a tube

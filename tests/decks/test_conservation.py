@@ -1,7 +1,7 @@
 """A closed impact without failure (free plate, no fixed edges): kinetic + internal energy is
-conserved to 1 % and momentum to 1e-10 relative. Both are exact properties of the symmetric pair
-forces and of the heating terms (physics/sph_interaction.h), so the bounds are round-off and
-time-integration error, not physics.
+conserved to 3e-4 relative (5 x the measured drift) and momentum to 1e-10 relative. Both are exact
+properties of the symmetric pair forces and of the heating terms (physics/sph_interaction.h), so
+the bounds are round-off and time-integration error, not physics.
 """
 import numpy as np
 import pytest
@@ -19,7 +19,11 @@ def test_closed_impact_conserves_energy_and_momentum(tmp_path):
     total, internal, pz = thermo["f_sph[3]"], thermo["f_sph[1]"], thermo["v_pz"]
     # the impact really happened: a good part of the kinetic energy became internal energy
     assert internal[-1] > 0.2 * total[0]
-    assert abs(total - total[0]).max() <= 0.01 * total[0]
+    drift = abs(total - total[0]).max() / total[0]
+    # time-integration error: measured 6.4e-5 (plugin of commit eb1f769; the test prints it with
+    # `pytest -s test_conservation.py`); bound 5 x that
+    print(f"energy drift {drift:.3e}")
+    assert drift <= 3e-4
     assert abs(pz - pz[0]).max() <= 1e-10 * abs(pz[0])
 
 
@@ -57,7 +61,8 @@ def test_quarter_model_conserves_energy_as_the_full_model(tmp_path):
     drift_f = abs(total_f - total_f[0]).max() / total_f[0]
     drift_q = abs(total_q - total_q[0]).max() / total_q[0]
     print(f"energy drift: full {drift_f:.3e}, quarter {drift_q:.3e}")
-    assert drift_q <= 0.01
+    # measured 5.9e-5 for both (commit eb1f769, `pytest -s`); bound 5 x that
+    assert drift_q <= 3e-4
     assert drift_q <= 1.01 * drift_f + 1e-9
     pz = quarter["v_pz"]
     assert abs(pz - pz[0]).max() <= 1e-10 * abs(pz[0])

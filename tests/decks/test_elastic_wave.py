@@ -167,7 +167,11 @@ def test_longitudinal_wave_speed(tmp_path, name):
     assert np.max(thermo["c_vzmax"]) <= 1.05 * V0
     # energy conserved (the viscosity heats what it takes)
     e0 = thermo["f_sph[3]"][0]
-    assert np.max(np.abs(thermo["f_sph[3]"] / e0 - 1.0)) <= 1e-4
+    drift = np.max(np.abs(thermo["f_sph[3]"] / e0 - 1.0))
+    # measured 6.8e-6 for both materials (commit eb1f769, `pytest -s test_elastic_wave.py`); bound
+    # about 7 x that
+    print(f"{name}: energy drift {drift:.3e}")
+    assert drift <= 5e-5
 
 
 # Without artificial viscosity nothing damps the elastic modes: the time integration itself must
@@ -180,5 +184,9 @@ def test_inviscid_column_energy(tmp_path):
         pytest.fail(f"LAMMPS failed ({result.returncode}):\n{result.output[-3000:]}")
     thermo = result.thermo[-1]
     e0 = thermo["f_sph[3]"][0]
-    assert np.max(np.abs(thermo["f_sph[3]"] / e0 - 1.0)) <= 1e-3
+    drift = np.max(np.abs(thermo["f_sph[3]"] / e0 - 1.0))
+    # measured 5.3e-4 (commit eb1f769, `pytest -s test_elastic_wave.py`): the bound, 1.9 x that, is
+    # the test's point (the old integration grew these modes by 22 %)
+    print(f"inviscid column: energy drift {drift:.3e}")
+    assert drift <= 1e-3
     assert np.max(thermo["c_vzmax"]) <= 1.5 * V0

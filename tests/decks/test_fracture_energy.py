@@ -133,8 +133,13 @@ def test_bar_separates_at_the_fracture_energy(tmp_path, spacing, artificial_stre
     # separated: once the band has failed, no tension pulls the halves back together
     assert (opening[separated:] >= opening[separated] * (1.0 - 1e-3)).all()
     assert opening[-1] > 0.0
-    # the dissipated energy stays in e: the total energy is conserved
-    assert abs(energy[-1] - energy[0]) < 1e-2 * G_F * area
+    # the dissipated energy stays in e: the total energy is conserved, to the time-integration
+    # error, which falls with the spacing: measured (commit eb1f769, `pytest -s
+    # test_fracture_energy.py -k bar_separates_at`, without and with R) 5.1e-3 and 5.3e-3 G_f A at
+    # 0.1 mm, 1.3e-3 and 1.9e-3 at 0.05 mm, 7.4e-5 and 3.2e-4 at 0.025 mm; bound about 3 x the
+    # larger (2 x at 0.1 mm, where the bound was 1e-2 before)
+    bound = {1.0e-4: 1e-2, 0.5e-4: 6e-3, 0.25e-4: 1e-3}[spacing]
+    assert abs(energy[-1] - energy[0]) < bound * G_F * area
 
 
 def test_bar_separates_alike_on_one_and_two_ranks(tmp_path):
@@ -286,7 +291,9 @@ def test_crack_band_in_rz_continues_exactly_after_a_restart(tmp_path):
     print(f"softening {first.last('f_damage[2]'):.0f}, failed {second.last('f_damage'):.0f}, "
           f"booked {second.last('f_damage[3]'):.3e} J, energy drift "
           f"{(energy.max() - energy.min()) / energy[0]:.2e}")
-    assert (energy.max() - energy.min()) / energy[0] < 2e-3
+    # measured 7.2e-5 (commit eb1f769, `pytest -s test_fracture_energy.py -k crack_band_in_rz`);
+    # bound 5 x that
+    assert (energy.max() - energy.min()) / energy[0] < 3.5e-4
     # the resumed run: the pair, fixes and output again with the same IDs after read_restart
     physics = deck[deck.index("pair_style"):deck.index("run 150")]
     resumed = ("units si\ndimension 2\natom_style atomic\natom_modify map array\nnewton on\n"

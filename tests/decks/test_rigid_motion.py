@@ -212,8 +212,11 @@ def rigid_body_bounds(thermo, v_rim):
     assert np.max(np.abs(thermo["v_lz"] / lz0 - 1.0)) <= 1e-3
     ke0 = 0.5 * lz0 * omega
     assert np.min(thermo["f_sph[2]"]) >= 0.99 * ke0
-    # total energy conserved
-    assert np.max(np.abs(thermo["f_sph[3]"] / ke0 - 1.0)) <= 1e-4
+    # total energy conserved: measured 4.9e-7 with the correction (commit eb1f769, `pytest -s
+    # test_rigid_motion.py -k corrected_rotation_keeps`); bound about 10 x that
+    drift = np.max(np.abs(thermo["f_sph[3]"] / ke0 - 1.0))
+    print(f"energy drift {drift:.3e}")
+    assert drift <= 5e-6
 
 
 def test_corrected_rotation_keeps_block_rigid(tmp_path):

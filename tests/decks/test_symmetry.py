@@ -101,7 +101,11 @@ def test_elastic_wave_leaves_the_plane_at_the_longitudinal_speed(tmp_path, name)
     assert np.min(thermo["v_xmin"]) > 0.0
     assert np.max(thermo["c_vlat"]) <= 1e-6 * V0
     e0 = thermo["f_sph[3]"][0]
-    assert np.max(np.abs(thermo["f_sph[3]"] / e0 - 1.0)) <= 1e-4
+    drift = np.max(np.abs(thermo["f_sph[3]"] / e0 - 1.0))
+    # measured 6.8e-6 for both materials (commit eb1f769, `pytest -s test_symmetry.py -k
+    # elastic_wave`); bound about 7 x that
+    print(f"{name}: energy drift {drift:.3e}")
+    assert drift <= 5e-5
 
 
 def test_half_column_is_the_full_column_layer_by_layer(tmp_path):
@@ -286,7 +290,10 @@ run 600
     assert thermo.last("v_vlone") > 0.0
     # the plane does no work: the total energy of the model is kept (as in the full model)
     e = thermo["f_sph[3]"]
-    assert np.max(np.abs(e / e[0] - 1.0)) <= 0.01
+    drift = np.max(np.abs(e / e[0] - 1.0))
+    # measured 2.0e-4 (commit eb1f769, `pytest -s test_symmetry.py -k fast_block`); bound 5 x that
+    print(f"energy drift {drift:.3e}")
+    assert drift <= 1e-3
 
 
 # ---------------------------------------------------------------------------------------------
