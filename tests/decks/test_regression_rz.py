@@ -6,21 +6,22 @@ axisymmetric at dx 0.05 mm on the 20 mm plate, read at 4 us (scripts/run_matrix.
 paper --time 4 --symmetry axisymmetric). The reference values are a run on 1 rank, this test runs
 on 2, so it checks a code change and the rank-count independence at once. Compared
 (tests/regression/collect.py, rz_answers): front crater diameter, hole diameter, crater and
-intact-floor depth, front and rear ejecta mass, failed rings, within the tolerances stored in the
-reference per case and answer (3 x the spread measured under a +1e-4 relative change of the impact
-speed and between 1 and 2 ranks, with floors of 0.02 mm for lengths and 4 plate rings at the axis
-for masses and failed rings); perforation must agree, no mass may be lost. Fragment answers are
-left out: a fragment of the RZ model is a set of rings.
+intact-floor depth, the rear debris cloud's leading-edge and mean axial velocity, front and rear
+ejecta mass, failed rings, within the tolerances stored in the reference per case and answer
+(collect.py, tolerance: 3 x the spread measured under a +1e-4 relative change of the impact speed
+and between 1 and 2 ranks, with floors of 0.02 mm for lengths, 4 plate rings at the axis for
+masses and failed rings, 0.01 km/s for speeds); perforation must agree, no mass may be lost.
+Fragment and witness-plate answers are left out: a fragment of the RZ model is a set of rings.
 
 Cost: v3_t1 has 4158 rings (5792 steps), v7_t4 16 158 (8162 steps); the 1-rank reference runs
-used 27 s and 170 s of CPU time, so about 2 minutes on 2 idle cores (estimated; measured 12.6 min
-with two other runs sharing the 2 cores).
+used 27 s and 170 s of CPU time, so about 2 minutes on 2 idle cores (131 s in the full suite;
+measured 12.6 min with two other runs sharing the 2 cores, hence the ctest timeout of 1800 s).
 
 To compare cases already run (e.g. after editing the reference by hand) without rerunning them:
 
     SPH_IMPACT_REGRESSION_RZ_FOLDER=<out>/paper_axisymmetric ctest --test-dir build -R regression_rz
 """
-# ctest: mpi
+# ctest: mpi timeout 1800
 from __future__ import annotations
 
 import json
@@ -35,7 +36,7 @@ from analysis.matrix import speed_and_thickness
 from deckrun import REPO
 
 sys.path.insert(0, str(REPO / "tests" / "regression"))
-from collect import rz_answers, within  # noqa: E402
+from collect import rz_answers, spreads_of, tolerance, within  # noqa: E402
 
 REFERENCE = json.loads((REPO / "tests" / "regression" / "rz_reference.json").read_text())
 RUNNER = REPO / "scripts" / "run_matrix.py"
@@ -65,21 +66,22 @@ def rerun(tmp_path_factory):
 
 
 def test_reference_is_complete():
-    """Every case has a tolerance for every compared answer and a value for it; the fragments are
-    out; every tolerance is at least its floor and 3 x the spread measured for it."""
+    """Every case has a tolerance for every compared answer and a value for it; the fragments and
+    witness plates are out; every tolerance is at least the rule's (collect.tolerance of one case:
+    3 x the spreads measured for it, at least the floor), to its rounding to 4 digits."""
     names = set(REFERENCE["tolerances"][CASES[0]])
-    floors = {"mm": 0.02, "mg": 4 * REFERENCE["axis_ring_mass_mg"], "particles": 4}
+    floors = REFERENCE["measured_spread"]["floors"]
+    assert floors["mg"] == pytest.approx(4 * REFERENCE["axis_ring_mass_mg"])
     for case, ref in REFERENCE["cases"].items():
         assert "largest_fragment_mass_mg" not in ref, case
+        assert "front_wp_largest_scar_mm" not in ref, case
         assert set(REFERENCE["tolerances"][case]) == names, case
         for name in names:
             assert name in ref, f"{case}: {name}"
+            assert name in REFERENCE["measured_spread"]["cases"][case], f"{case}: {name}"
             allowed = REFERENCE["tolerances"][case][name]["abs"]
-            assert allowed >= floors[name.rsplit("_", 1)[1]] - 1e-12, f"{case}: {name}"
-            spread = REFERENCE["measured_spread"]["cases"][case][name]
-            for how in ("speed_1e-4", "two_ranks"):
-                if spread[how] is not None:
-                    assert allowed >= 3 * abs(spread[how]) - 1e-3, f"{case}: {name} {how}"
+            rule = tolerance(name, spreads_of(REFERENCE, name, case), floors, relative=())["abs"]
+            assert allowed >= rule * (1 - 1e-3), f"{case}: {name} {allowed} < {rule}"
 
 
 @pytest.mark.parametrize("case", CASES)
