@@ -20,6 +20,7 @@ the intact-floor depth of the analysis (None when perforated).
 
     within(tolerance, name, value, reference)      is a rerun's answer within its tolerance?
     tolerance(name, spreads, floors)               the tolerance rule: 3 x the measured spread
+    matrix_tolerances(reference)                   the rule for every answer of a quick reference
 
 Run as a script:
 
@@ -48,8 +49,10 @@ rank count (e.g. the folders the regression test ran);
     /usr/bin/python3 tests/regression/collect.py --tolerances tests/regression/quick_reference.json
 
 prints the tolerances the rule (`tolerance`) gives from the reference's measured_spread.cases and
-measured_spread.floors: one per answer for the quick matrix, one per case and answer for the RZ
-reference.
+measured_spread.floors: for the quick matrix one per answer and those of the cases with their own
+(`matrix_tolerances`), for the RZ reference one per case and answer. The stored tolerances are at
+least these (the reference tests check it); the quick matrix keeps the earlier physics' where
+larger.
 """
 from __future__ import annotations
 
@@ -142,13 +145,16 @@ def tolerance(name: str, spreads: list[tuple[float, float]], floors: dict[str, f
     (a +1e-4 relative change of the impact speed, another rank count; None where the answer has
     no value): 3 x the largest spread, at least the floor of its unit. Lengths absolute
     ({"abs": max(floor, 3 x |spread|)}); masses, counts and speeds relative ({"rel": 3 x
-    |spread| / |reference|, "abs": floor}), so that one tolerance fits every case of a matrix;
+    |spread| / |reference| of the spreads beyond the floor, "abs": floor}), so that one tolerance
+    fits every case of a matrix;
     relative=() for a tolerance of one case (all absolute, as in rz_reference.json). `within`
     applies it (the larger of the two parts)."""
     floor = floors[unit(name)]
     measured = [(abs(d), abs(r)) for d, r in spreads if d is not None and r is not None]
-    if unit(name) in relative:      # (a spread of a zero reference goes to the absolute part)
-        rel = max((SPREAD_FACTOR * d / r for d, r in measured if r > 0), default=0.0)
+    if unit(name) in relative:      # (a spread of a zero reference goes to the absolute part;
+        # one that the floor covers does not widen the relative part)
+        rel = max((SPREAD_FACTOR * d / r for d, r in measured
+                   if r > 0 and SPREAD_FACTOR * d > floor), default=0.0)
         allowed = max([floor] + [SPREAD_FACTOR * d for d, r in measured if r == 0])
         return {"rel": _up(rel), "abs": _up(allowed)}
     return {"abs": _up(max([floor] + [SPREAD_FACTOR * d for d, _ in measured]))}
@@ -162,17 +168,60 @@ def _up(value: float) -> float:
     return math.ceil(value * 10.0 ** digits - 1e-6) / 10.0 ** digits
 
 
-def spreads_of(reference: dict, name: str, case: str | None = None) -> list[tuple[float, float]]:
+def spreads_of(reference: dict, name: str, cases=None) -> list[tuple[float, float]]:
     """The measured spreads of one answer stored in a reference (measured_spread.cases: case ->
-    answer -> how ("speed_1e-4", "two_ranks") -> rerun - reference), of one case or of all, each
-    with the case's reference value."""
+    answer -> how ("speed_1e-4", "two_ranks") -> rerun - reference), of the cases named (a name
+    or a collection; all when None), each with the case's reference value."""
+    if isinstance(cases, str):
+        cases = (cases,)
     found = []
-    for name_of_case, by_answer in reference["measured_spread"].get("cases", {}).items():
-        if case is None or name_of_case == case:
+    for case, by_answer in reference["measured_spread"].get("cases", {}).items():
+        if cases is None or case in cases:
             for value in by_answer.get(name, {}).values():
                 if value is not None:
-                    found.append((value, reference["cases"][name_of_case][name]))
+                    found.append((value, reference["cases"][case][name]))
     return found
+
+
+def matrix_tolerances(reference: dict) -> tuple[dict, dict]:
+    """The tolerances the rule gives for a matrix reference (quick_reference.json), returned as
+    (per answer, per case and answer). An answer with a kept tolerance (measured_spread.
+    kept_tolerances: those of the earlier physics and earlier spreads) keeps it, widened where
+    the rule over the measured cases it covers asks for more; a measured case whose spread it
+    does not cover (3 x the spread beyond its allowance for that case's value, past the rounding)
+    gets its own tolerance of that answer (the rule for that case alone, all absolute), so that a
+    case that reacts to round-off by a jump (a piece of plate at the hole's edge that detaches or
+    not) does not widen every case's. An answer without a kept tolerance takes the rule over all
+    measured cases."""
+    floors = reference["measured_spread"]["floors"]
+    kept = reference["measured_spread"].get("kept_tolerances", {})
+    spread_cases = reference["measured_spread"]["cases"]
+    names = sorted({n for by_answer in spread_cases.values() for n in by_answer})
+    matrix, own = {}, {}
+    for name in names:
+        covered = list(spread_cases)
+        if name in kept:
+            for case in spread_cases:
+                value = reference["cases"][case][name]
+                allowance = max(kept[name].get("abs", 0.0),
+                                kept[name].get("rel", 0.0) * abs(value or 0.0))
+                needed = max([SPREAD_FACTOR * abs(d) for d, _ in spreads_of(reference, name, case)],
+                             default=0.0)
+                if needed > allowance * (1 + 1e-3):
+                    covered.remove(case)
+                    own.setdefault(case, {})[name] = tolerance(
+                        name, spreads_of(reference, name, case), floors, relative=())
+        rule = tolerance(name, spreads_of(reference, name, covered), floors)
+        matrix[name] = {part: max(value, kept.get(name, {}).get(part, 0.0))
+                        for part, value in rule.items()}
+    return matrix, own
+
+
+def allowed_of(reference: dict, case: str, name: str) -> dict:
+    """The stored tolerance of one answer of one case: the case's own if it has one, else the
+    matrix's."""
+    return reference.get("case_tolerances", {}).get(case, {}).get(name,
+                                                                  reference["tolerances"][name])
 
 
 def nominal_case(name: str) -> str:
@@ -252,7 +301,8 @@ def main(argv: list[str]) -> int:
             result = {case: {n: tolerance(n, spreads_of(reference, n, case), floors, relative=())
                              for n in names} for case in spread_cases}
         else:                                                # one per answer for the matrix
-            result = {n: tolerance(n, spreads_of(reference, n), floors) for n in names}
+            matrix, cases = matrix_tolerances(reference)
+            result = {"tolerances": matrix, "case_tolerances": cases}
         json.dump(result, sys.stdout, indent=1)
         print()
         return 0
