@@ -20,11 +20,11 @@ endfunction()
 # The fast tier, `ctest -L fast -j 2` or `scripts/test.sh -L fast`: the unit tests, the analysis
 # pytest and the deck tests below, about 105 s on 2 idle cores, for development beside the full
 # suite (about 500 s). Chosen by each test's time in the full suite on 2 idle cores (ctest -j 2,
-# 490 s, plugin of commit eb1f769): every deck test of at most 18.5 s; left out: damage 19.7 s,
+# 490 s, the last full run before commit eb1f769): every deck test of at most 18.5 s; left out: damage 19.7 s,
 # elastic_wave 20.9, symmetry 28.8 (2 ranks), axisymmetric 31.5 (2 ranks), failure_regime 32.2,
-# fracture_energy 47.0, elastic_precursor 61.0 and the regressions (quick about 100, rz 131, both
-# 2 ranks). The estimate: serial tests' sum / 2 + the 2-rank tests' sum (which matched that
-# suite's 490 s) = 150.1 / 2 + 30.5 = 106 s.
+# fracture_energy 47.0, elastic_precursor 61.0 and the regressions (2 ranks: rz 131, quick 103 with
+# five cases, about 230 with the seven it runs now). The estimate: the serial tests' sum / 2 + the
+# 2-rank tests' sum (which gives that suite's 490 s) = 150.1 / 2 + 30.5 = 106 s.
 set(SPH_IMPACT_FAST_DECK_TESTS
   plugin_loading    # 1.4 s
   readme_deck       # 1.5
