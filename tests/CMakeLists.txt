@@ -18,13 +18,13 @@ function(sph_impact_pytest name)
 endfunction()
 
 # The fast tier, `ctest -L fast -j 2` or `scripts/test.sh -L fast`: the unit tests, the analysis
-# pytest and the deck tests below, about 105 s on 2 idle cores, for development beside the full
-# suite (about 500 s). Chosen by each test's time in the full suite on 2 idle cores (ctest -j 2,
-# 490 s, the last full run before commit eb1f769): every deck test of at most 18.5 s; left out: damage 19.7 s,
+# pytest and the deck tests below, about 115 s on 2 idle cores, for development beside the full
+# suite (about 500 s). Chosen by each test's time in the last full suite on 2 idle cores (ctest
+# -j 2, 490 s, before commit eb1f769): every deck test of at most 18.5 s; left out: damage 19.7 s,
 # elastic_wave 20.9, symmetry 28.8 (2 ranks), axisymmetric 31.5 (2 ranks), failure_regime 32.2,
 # fracture_energy 47.0, elastic_precursor 61.0 and the regressions (2 ranks: rz 131, quick 103 with
 # five cases, about 230 with the seven it runs now). The estimate: the serial tests' sum / 2 + the
-# 2-rank tests' sum (which gives that suite's 490 s) = 150.1 / 2 + 30.5 = 106 s.
+# 2-rank tests' sum (which gives that suite's 490 s) = 150.1 / 2 + 30.5 + 7 = 113 s.
 set(SPH_IMPACT_FAST_DECK_TESTS
   plugin_loading    # 1.4 s
   readme_deck       # 1.5
@@ -33,6 +33,7 @@ set(SPH_IMPACT_FAST_DECK_TESTS
   energy_consistency  # 3.4
   rigid_motion      # 4.4
   pair_candidates   # 4.8, 2 ranks
+  deck_materials    # about 7, 2 ranks (newer than that suite: 11.9 s when conservation took 30.1)
   mass_and_edges    # 9.5
   input_checks      # 9.6
   ejecta            # 11.6, 2 ranks
