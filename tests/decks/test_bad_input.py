@@ -414,9 +414,6 @@ def test_fix_keyword_without_value(tmp_path):
     assert_clear_error(result, "fix sph/impact", "keyword cfl needs a value")
 
 
-# ----------------------------------------------------------------------------- atom style
-
-def test_atom_style_without_mass():
-    pytest.skip("no atom style of this LAMMPS build (atomic body charge ellipsoid hybrid line smd "
-                "sphere tri) lacks both per-type mass and rmass: every src/atom_vec_*.cpp sets "
-                "mass_type = PER_TYPE or atom->rmass_flag = 1")
+# (No test of an atom style without masses: every atom style of the LAMMPS build, atomic body
+# charge ellipsoid hybrid line smd sphere tri, sets a per-type mass or rmass, so the plugin's check
+# cannot be reached from a deck.)
