@@ -55,8 +55,6 @@ std::string propertyNames()
   return names;
 }
 
-// argument positions, for the caret of an error message
-constexpr int ARG_VARIABLE = 0, ARG_MATERIAL = 2, ARG_PROPERTY = 3;
 
 }    // namespace
 
@@ -68,22 +66,22 @@ void SPHMaterial::command(int narg, char **arg)
   const std::string name = arg[0], file = arg[1], material = arg[2];
 
   if (!utils::is_id(name))
-    error->all(FLERR, ARG_VARIABLE, "Sph_material: variable name '{}' must have only letters, numbers or "
+    error->all(FLERR, "Sph_material: variable name '{}' must have only letters, numbers or "
                "underscores", name);
   const int ivar = input->variable->find(name.c_str());
   if (ivar >= 0 && !input->variable->internalstyle(ivar))
-    error->all(FLERR, ARG_VARIABLE, "Sph_material: variable {} is already defined, as a(n) {}-style "
+    error->all(FLERR, "Sph_material: variable {} is already defined, not as an internal-style "
                "variable (given with -var?): sph_material defines an internal-style variable from "
-               "the material file; use another name", name, input->variable->get_style(ivar));
+               "the material file; use another name", name);
   const Property *property = findProperty(arg[3]);
   if (!property)
-    error->all(FLERR, ARG_PROPERTY, "Sph_material: unknown property {} (expected one of {})", arg[3],
+    error->all(FLERR, "Sph_material: unknown property {} (expected one of {})", arg[3],
                propertyNames());
 
   const std::vector<Material> materials = readMaterialFile(lmp, file, "Sph_material");
   const Material *found = findMaterial(materials, material);
   if (!found)
-    error->all(FLERR, ARG_MATERIAL, "Sph_material: material {} is not in file {} (it has:{})", material,
+    error->all(FLERR, "Sph_material: material {} is not in file {} (it has:{})", material,
                file, materialNames(materials));
 
   const double value = found->*(property->value);

@@ -135,7 +135,7 @@ def test_another_projectile_material_from_the_file(tmp_path):
     (dict(material_file="/no/such/Al_x.sphimpact"),
      ["Sph_material: cannot open sph/impact material file /no/such/Al_x.sphimpact: no such file"]),
     (dict(materials="nonesuch"), ["Al_nonesuch.sphimpact: no such file"]),
-    (dict(rho1=3000), ["Sph_material: variable rho1 is already defined, as a(n) index-style "
+    (dict(rho1=3000), ["Sph_material: variable rho1 is already defined, not as an internal-style "
                        "variable", "from the material file"]),
 ])
 def test_bad_materials_of_the_deck(tmp_path, variables, expected):
