@@ -105,22 +105,22 @@ def thermo_alias(name: str) -> str | None:
     return _THERMO_ALIAS.get(name)
 
 
-def find_dump(name: str, names: Iterable[str]) -> str | None:
-    """The column of `names` (a dump's header) that is `name` or its alias; None if neither."""
+def _find(name: str, names: Iterable[str], aliases: dict[str, str]) -> str | None:
     names = names if isinstance(names, (set, frozenset, dict)) else set(names)
     if name in names:
         return name
-    other = dump_alias(name)
+    other = aliases.get(name)
     return other if other in names else None
+
+
+def find_dump(name: str, names: Iterable[str]) -> str | None:
+    """The column of `names` (a dump's header) that is `name` or its alias; None if neither."""
+    return _find(name, names, _DUMP_ALIAS)
 
 
 def find_thermo(name: str, names: Iterable[str]) -> str | None:
     """The column of `names` (a thermo header) that is `name` or its alias; None if neither."""
-    names = names if isinstance(names, (set, frozenset, dict)) else set(names)
-    if name in names:
-        return name
-    other = thermo_alias(name)
-    return other if other in names else None
+    return _find(name, names, _THERMO_ALIAS)
 
 
 def ejecta_dump_columns(compute_id: str) -> tuple[str, str]:

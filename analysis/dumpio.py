@@ -65,15 +65,13 @@ class DumpFrame:
 
     def __getitem__(self, name: str) -> np.ndarray:
         """The column `name`, or the same column under its other name (analysis.columns)."""
-        if name in self.data:
-            return self.data[name]
-        other = dump_alias(name)
-        if other is not None and other in self.data:
-            return self.data[other]
-        raise KeyError(name)
+        found = find_dump(name, self.data)
+        if found is None:
+            raise KeyError(name)
+        return self.data[found]
 
     def __contains__(self, name: str) -> bool:
-        return name in self.data or dump_alias(name) in self.data
+        return find_dump(name, self.data) is not None
 
     @property
     def natoms(self) -> int:
@@ -178,8 +176,8 @@ class _Reader:
             raise DumpFormatError(f"{self.path}: the dump has no column {', '.join(missing)} "
                                   f"(its columns: {' '.join(names)})")
         for c in self.optional:
-            if c not in found and find_dump(c, names) is not None:
-                found[c] = find_dump(c, names)
+            if c not in found and (column := find_dump(c, names)) is not None:
+                found[c] = column
         selected = list(found)
         data = self._atoms(natoms, timestep, names, list(dict.fromkeys(found.values())))
         return DumpFrame(timestep, time, box, selected, {c: data[f] for c, f in found.items()})
