@@ -40,8 +40,8 @@ DUMP = (
     Column("smoothing_length", "f_sph[8]", "m", "smoothing length h (column 8)"),
     Column("fragment_id", "c_ej[1]", "-", "fragment ID, the smallest atom ID of the atom's "
            "fragment (compute sph/ejecta, per-atom column 1)"),
-    Column("ejecta_class", "c_ej[2]", "-", "0 target body, 1 front ejecta, 2 rear ejecta "
-           "(compute sph/ejecta, per-atom column 2)"),
+    Column("ejecta_class", "c_ej[2]", "-", "0 target body, 1 front ejecta, 2 rear ejecta, "
+           "3 lodged debris (compute sph/ejecta, per-atom column 2)"),
     Column("damage", "f_damage[1]", "-", "damage D, 0 to 1 (fix sph/damage, per-atom column 1)"),
 )
 
@@ -68,6 +68,9 @@ THERMO = (
     Column("lost_mass", "c_ej[10]", "kg", "initial mass - mass of the group now"),
     Column("target_mass", "c_ej[11]", "kg", "mass of the target body"),
     Column("initial_mass", "c_ej[12]", "kg", "initial mass of the group"),
+    Column("lodged_fragments", "c_ej[13]", "-", "number of lodged-debris fragments (inside the "
+           "plate's slab, slower than the lodged speed; not ejecta)"),
+    Column("lodged_mass", "c_ej[14]", "kg", "mass of the lodged debris"),
     Column("softening_particles", "f_damage[2]", "-", "number of softening particles "
            "(initiated, not failed)"),
     Column("fracture_energy", "f_damage[3]", "J", "fracture energy spent by the crack bands "

@@ -35,9 +35,9 @@ with other -var values, a changed or other material file of the same name) is re
 differences named, never reused; move it away or use another --out. A finished folder older
 than the record (impact.done only) is refused too, whatever its marker says: it was made with the
 physics of its time (instant failure was the deck's default, no Johnson-Cook hand-over), which
-impact.done does not record. So is a record without slab_speed_m_s (compute sph/ejecta's
-slab_speed, which the deck fixes, DECK_FIXED): it was run with slab_speed 0, whose front and rear
-ejecta differ from the deck's for slow debris inside the plate's slab.
+impact.done does not record. So is a record of another rule for slow debris inside the plate's
+slab (compute sph/ejecta's slab_speed and lodged_speed, which the deck fixes, DECK_FIXED): its
+front and rear ejecta differ from the deck's for such debris.
 
 See doc/impact_decks.md.
 """
@@ -168,13 +168,13 @@ RUNNER_VARIABLES = {"speed": "--speeds", "thickness": "--thicknesses", "time": "
 FROM_MATERIAL_FILE = ("rho1", "rho2")
 # Settings the deck fixes (no deck variable) that decide a case's answers: the key of the run
 # record's "physics", the deck's value, and the value of a record without the key (written by the
-# deck before it set it). compute sph/ejecta's slab_speed (m/s): a fragment inside the plate's slab
-# slower than it is front or rear ejecta by its position, else by the sign of its velocity. A
-# record without it was run with slab_speed 0 (the sign rule): its dump and thermo hold the classes
-# of that rule, which a resumed or extended run would continue with the deck's, so such a folder
-# is refused like any other difference. analysis/tests/test_run_records.py checks the deck's
-# values.
-DECK_FIXED = (("slab_speed_m_s", 1.0, 0.0),)
+# deck before it set it). compute sph/ejecta's slab_speed and lodged_speed (m/s) decide the class
+# of slow fragments inside the plate's slab: the deck gives lodged_speed 100 (slower: lodged
+# debris, not ejecta) and no slab_speed. A record of an earlier deck (slab_speed 1, or neither:
+# the sign rule) holds the classes of its rule in its dump and thermo, which a resumed or extended
+# run would continue with the deck's, so such a folder is refused like any other difference.
+# analysis/tests/test_run_records.py checks the deck's values.
+DECK_FIXED = (("slab_speed_m_s", 0.0, 0.0), ("lodged_speed_m_s", 100.0, 0.0))
 
 
 def setting_value(key: str, text):

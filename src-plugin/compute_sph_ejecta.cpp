@@ -51,7 +51,7 @@ static constexpr double MIN_LAYERS = 8.0;       // particle layers through the p
 ComputeSPHEjecta::ComputeSPHEjecta(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), cutoff(0.0), cutoff_given(false), targetbit(0), axis(2),
     surfaces_given(false), initial_mass(0.0), initial_mass_given(false), full_reading(true),
-    slab_speed(0.0), first_init_done(false),
+    slab_speed(0.0), lodged_speed(0.0), first_init_done(false),
     list(nullptr), pair(nullptr), nmax(0), label(nullptr), peratom(nullptr), nlocal_rows(0),
     maxlocal(0), local(nullptr), analysed_step(-1)
 {
@@ -125,13 +125,25 @@ ComputeSPHEjecta::ComputeSPHEjecta(LAMMPS *lmp, int narg, char **arg) :
                    "inside the plate's slab moving slower than it along the axis are put by their "
                    "position)", arg[iarg + 1]);
       iarg += 2;
+    } else if (word == "lodged_speed") {
+      need(1);
+      lodged_speed = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(lodged_speed > 0.0))
+        error->all(FLERR, "Compute sph/ejecta lodged_speed {} must be > 0 (a speed: fragments "
+                   "inside the plate's slab moving slower than it along the axis are lodged "
+                   "debris, not ejecta)", arg[iarg + 1]);
+      iarg += 2;
     } else {
       error->all(FLERR,
                  "Unknown compute sph/ejecta keyword {}: expected cutoff, target, surfaces, axis, "
-                 "initial_mass, symmetry or slab_speed",
+                 "initial_mass, symmetry, slab_speed or lodged_speed",
                  word);
     }
   }
+  if (slab_speed > 0.0 && lodged_speed > 0.0)
+    error->all(FLERR, "Compute sph/ejecta slab_speed {} and lodged_speed {}: give one of them (both "
+               "decide the class of slow fragments inside the plate's slab)", slab_speed,
+               lodged_speed);
 
   vector_flag = 1;
   size_vector = EjectaVector::NVALUES;
@@ -140,7 +152,8 @@ ComputeSPHEjecta::ComputeSPHEjecta(LAMMPS *lmp, int narg, char **arg) :
   // masses, momentum and energy are sums over atoms (extensive); counts and sizes are not
   for (int k = 0; k < EjectaVector::NVALUES; k++) extlist[k] = 1;
   for (int k : {EjectaVector::FRONT_COUNT, EjectaVector::REAR_COUNT, EjectaVector::FRAGMENTS,
-                EjectaVector::LARGEST_MASS, EjectaVector::LARGEST_DIAMETER})
+                EjectaVector::LARGEST_MASS, EjectaVector::LARGEST_DIAMETER,
+                EjectaVector::LODGED_COUNT})
     extlist[k] = 0;
   vector = new double[EjectaVector::NVALUES];
   for (int k = 0; k < EjectaVector::NVALUES; k++) vector[k] = 0.0;
@@ -296,6 +309,10 @@ void ComputeSPHEjecta::first_init()
     utils::logmesg(lmp, "compute {} sph/ejecta: slab speed {:.8g}: fragments inside the plate's "
                    "slab with |v| <= it along the axis are put by their position\n", id,
                    slab_speed);
+  if (comm->me == 0 && lodged_speed > 0.0)
+    utils::logmesg(lmp, "compute {} sph/ejecta: lodged speed {:.8g}: fragments inside the plate's "
+                   "slab with |v| <= it along the axis are lodged debris, not ejecta\n", id,
+                   lodged_speed);
   log_symmetry();
 }
 
@@ -502,7 +519,7 @@ void ComputeSPHEjecta::merge_fragments()
   for (std::size_t k = 0; k < pieces.size(); k++)
     pieces[k] = FragmentPiece::unpack(&all[k * width]);
   fragments = mergePieces(std::move(pieces));
-  summary = classifyFragments(fragments, plate, axis, reading, slab_speed);
+  summary = classifyFragments(fragments, plate, axis, reading, slab_speed, lodged_speed);
 }
 
 void ComputeSPHEjecta::fill_outputs()
@@ -527,8 +544,11 @@ void ComputeSPHEjecta::fill_outputs()
   vector[LOST_MASS] = reading.total() * lost_mass();
   vector[TARGET_MASS] = summary.target_mass;
   vector[INITIAL_MASS] = reading.total() * initial_mass;
+  vector[LODGED_COUNT] = summary.lodged_count;
+  vector[LODGED_MASS] = summary.lodged_mass;
 
-  // per-atom: fragment ID and class; local: the ejecta fragments whose smallest-ID atom is mine
+  // per-atom: fragment ID and class; local: the ejecta fragments (front and rear, not lodged
+  // debris) whose smallest-ID atom is mine
   nlocal_rows = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) {
@@ -541,7 +561,7 @@ void ComputeSPHEjecta::fill_outputs()
     const FragmentClass c = f ? summary.classes[f - fragments.data()] : TARGET;
     peratom[i][0] = label[i];
     peratom[i][1] = c;
-    if (f && c != TARGET && tag[i] == id) {
+    if (f && (c == FRONT || c == REAR) && tag[i] == id) {
       if (nlocal_rows == maxlocal) {
         maxlocal = std::max(2 * maxlocal, 16);
         memory->grow(local, maxlocal, EjectaLocal::NCOLUMNS, "sph/ejecta:local");

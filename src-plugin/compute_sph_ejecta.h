@@ -27,7 +27,8 @@ class PairSPHImpact;
 // Global vector of compute sph/ejecta (c_ID[1] ... c_ID[12]).
 namespace EjectaVector {
   enum { FRONT_COUNT, FRONT_MASS, REAR_COUNT, REAR_MASS, FRAGMENTS, LARGEST_MASS,
-         LARGEST_DIAMETER, MOMENTUM, KINETIC, LOST_MASS, TARGET_MASS, INITIAL_MASS, NVALUES };
+         LARGEST_DIAMETER, MOMENTUM, KINETIC, LOST_MASS, TARGET_MASS, INITIAL_MASS,
+         LODGED_COUNT, LODGED_MASS, NVALUES };
 }
 
 // Columns of its local array, one row per ejecta fragment (c_ID[1] ... c_ID[7]).
@@ -62,6 +63,7 @@ class ComputeSPHEjecta : public LAMMPS_NS::Compute {
   std::vector<SymmetryPlane> planes;               // of fix sph/impact, at most one per axis
   SymmetryReading reading;
   double slab_speed;             // inside the slab, |v| <= it: by position (physics/fragments.h)
+  double lodged_speed;           // > 0: inside the slab, |v| <= it: lodged debris (physics/fragments.h)
   std::vector<LAMMPS_NS::bigint> initial_type_count;    // per-type masses: atoms of each type
   bool first_init_done;
 

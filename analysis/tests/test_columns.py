@@ -112,7 +112,8 @@ def write_old_case(folder: Path) -> Path:
               "c_epsmax": 2.5, "f_damage": 21, "c_ej[1]": 3, "c_ej[2]": front, "c_ej[3]": 2,
               "c_ej[4]": rear, "c_ej[5]": 6, "c_ej[6]": 3 * M1, "c_ej[7]": 1.2e-4,
               "c_ej[8]": 1e-3, "c_ej[9]": 40.0, "c_ej[10]": 0.0, "c_ej[11]": target,
-              "c_ej[12]": front + rear + target, "f_damage[2]": 4, "f_damage[3]": 0.02}
+              "c_ej[12]": front + rear + target, "c_ej[13]": 0, "c_ej[14]": 0.0, "f_damage[2]": 4,
+              "f_damage[3]": 0.02}
     write_log(folder / "log.lammps", STEP, values, surfaces=(-10 * DX, -7 * DX),
               initial_mass=front + rear + target)
     return folder
@@ -278,7 +279,7 @@ def test_thermo_table_finds_a_column_under_either_name(cases):
             assert column.name in run and column.old in run
             assert np.array_equal(run[column.name], run[column.old])
         assert run.last("front_ejecta_mass") == run.last("c_ej[2]") > 0
-        assert "c_ej[13]" not in run and "Step" in run
+        assert "c_ej[15]" not in run and "Step" in run
         with pytest.raises(KeyError):
             run["nope"]
         row = run.row(-1)

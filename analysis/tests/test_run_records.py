@@ -80,10 +80,12 @@ def test_old_folder_of_a_spacing_study_is_not_reused(tmp_path, capsys):
      "symmetry quarter instead of none"),
     (dict(material_sha256="0" * 64), [], "material file /repo/potentials/Al_literature.sphimpact "
                                          "of SHA-256 000000000000... instead of"),
-    # a record of the deck before compute sph/ejecta's slab_speed: run with the sign rule (0)
-    (dict(slab_speed_m_s=None), [], "slab_speed_m_s 0 (not in the record: a run of the deck before "
-                                    "it set it) instead of 1"),
-    (dict(slab_speed_m_s=0.5), [], "slab_speed_m_s 0.5 instead of 1"),
+    # a record of the deck before compute sph/ejecta's slab_speed and lodged_speed: the sign rule
+    (dict(slab_speed_m_s=None, lodged_speed_m_s=None), [],
+     "lodged_speed_m_s 0 (not in the record: a run of the deck before it set it) instead of 100"),
+    # a record of the deck with slab_speed 1 (lodged debris by its position)
+    (dict(slab_speed_m_s=1.0, lodged_speed_m_s=None), [], "slab_speed_m_s 1 instead of 0"),
+    (dict(lodged_speed_m_s=50.0), [], "lodged_speed_m_s 50 instead of 100"),
 ])
 def test_folder_whose_record_differs_is_refused(tmp_path, capsys, record, asked, why):
     out = tmp_path / "runs"
@@ -162,7 +164,9 @@ def test_runner_settings_are_the_decks_and_its_record_has_them_all():
     assert len(compute) == 1, compute
     for key, value, _ in run_matrix.DECK_FIXED:
         keyword = key.rsplit("_m_s", 1)[0]
-        assert float(re.search(rf"\b{keyword}\s+(\S+)", compute[0]).group(1)) == value, key
+        given = re.search(rf"\b{keyword}\s+(\S+)", compute[0])
+        # a keyword the line does not give has the compute's default, 0
+        assert (float(given.group(1)) if given else 0.0) == value, key
         assert float(re.search(rf'"{key}":\s*([^,\s]+)', record).group(1)) == value, key
         assert RECORD_PHYSICS[key] == value, key
 

@@ -19,9 +19,14 @@
 //
 // (z is the axis of the plate's normal, com_z and v_z the fragment's centre of mass and its
 // velocity along it, V >= 0 the slab speed). Inside the slab a fragment in flight leaves through
-// the surface it moves towards; one slower than V (debris lodged in the hole, rattling at a
-// fraction of a m/s) is put by its position, at the surface it is nearer to. V = 0 leaves only a
-// fragment exactly at rest to its position.
+// the surface it moves towards; one slower than V is put by its position, at the surface it is
+// nearer to. V = 0 leaves only a fragment exactly at rest to its position.
+//
+// With a lodged speed V_l > 0 a fragment inside the slab with |v_z| <= V_l is neither: it is
+// lodged debris (class LODGED), loose in the crater or the hole and not (yet) ejected, counted
+// apart. Debris lodged in a hole moves back and forth at a few m/s for as long as a run lasts (its
+// velocity reverses, and its position may sit at the mid-plane), so that no rule of sides holds
+// for it; it is counted as ejecta once it has left the slab, or while it leaves it faster than V_l.
 //
 // Symmetric models (symmetry planes normal to other axes, at most one per axis, physics/symmetry.h):
 // a fragment that touches k of the P planes is one fragment of the full model with 2^k times its
@@ -194,7 +199,7 @@ inline const FragmentPiece *findFragment(const std::vector<FragmentPiece> &fragm
 }
 
 // The per-atom and local codes of the classes.
-enum FragmentClass { TARGET = 0, FRONT = 1, REAR = 2 };
+enum FragmentClass { TARGET = 0, FRONT = 1, REAR = 2, LODGED = 3 };
 
 // The plate's original rear and front surfaces along the axis (rear < front).
 struct PlateSurfaces {
@@ -202,14 +207,15 @@ struct PlateSurfaces {
   double front = 0.0;
 };
 
-// Front or rear ejecta, from the centre of mass com and its velocity v along the axis. Inside the
-// slab, by the sign of v if |v| > slab_speed (>= 0), else by the nearer surface (the mid-plane
-// counts as front).
+// Front or rear ejecta, or lodged debris, from the centre of mass com and its velocity v along the
+// axis. Inside the slab: lodged if lodged_speed > 0 and |v| <= lodged_speed; else by the sign of v
+// if |v| > slab_speed (>= 0), else by the nearer surface (the mid-plane counts as front).
 inline FragmentClass classifyEjecta(double com, double v, const PlateSurfaces &plate,
-                                    double slab_speed = 0.0)
+                                    double slab_speed = 0.0, double lodged_speed = 0.0)
 {
   if (com > plate.front) return FRONT;
   if (com < plate.rear) return REAR;
+  if (lodged_speed > 0.0 && std::fabs(v) <= lodged_speed) return LODGED;
   if (std::fabs(v) > slab_speed) return v > 0.0 ? FRONT : REAR;
   return com >= 0.5 * (plate.rear + plate.front) ? FRONT : REAR;
 }
@@ -248,6 +254,7 @@ struct EjectaSummary {
   int target = -1;                       // index of the target body, -1 if none
   double front_count = 0.0, front_mass = 0.0;
   double rear_count = 0.0, rear_mass = 0.0;
+  double lodged_count = 0.0, lodged_mass = 0.0;  // lodged debris: not ejecta, none of the sums below
   double fragments = 0.0;                // all fragments, the target body included
   double largest_mass = 0.0;             // the most massive ejecta fragment (smaller ID on a tie)
   double largest_diameter = 0.0;         // its equivalent-sphere diameter
@@ -281,12 +288,12 @@ struct SymmetryReading {
   double total() const { return full ? static_cast<double>(1 << planes) : 1.0; }
 };
 
-// The target body and the class of every other fragment (classifyEjecta with slab_speed), and
-// the sums of EjectaSummary.
+// The target body and the class of every other fragment (classifyEjecta with slab_speed and
+// lodged_speed), and the sums of EjectaSummary.
 inline EjectaSummary classifyFragments(const std::vector<FragmentPiece> &fragments,
                                        const PlateSurfaces &plate, int axis,
                                        const SymmetryReading &symmetry = SymmetryReading(),
-                                       double slab_speed = 0.0)
+                                       double slab_speed = 0.0, double lodged_speed = 0.0)
 {
   EjectaSummary s;
   s.target = targetFragment(fragments);
@@ -303,8 +310,13 @@ inline EjectaSummary classifyFragments(const std::vector<FragmentPiece> &fragmen
       continue;
     }
     const FragmentClass c = classifyEjecta(centreOfMass(f), comVelocity(f, axis), plate,
-                                             slab_speed);
+                                             slab_speed, lodged_speed);
     s.classes[k] = c;
+    if (c == LODGED) {
+      s.lodged_count += copies;
+      s.lodged_mass += total * f.mass;
+      continue;
+    }
     if (c == FRONT) {
       s.front_count += copies;
       s.front_mass += total * f.mass;

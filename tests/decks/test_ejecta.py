@@ -23,7 +23,8 @@ RHO = {1: 2703.0, 2: 2785.0}     # reference densities of Al6061-T6 (type 1), Al
 MASS = {t: rho * A**3 for t, rho in RHO.items()}
 CUT = 1.5 * A                    # the default linking length for these masses
 VECTOR = ["front_count", "front_mass", "rear_count", "rear_mass", "fragments", "largest_mass",
-          "largest_diameter", "momentum", "kinetic", "lost", "target_mass", "initial_mass"]
+          "largest_diameter", "momentum", "kinetic", "lost", "target_mass", "initial_mass",
+          "lodged_count", "lodged_mass"]
 
 
 # ----------------------------------------------------------------------------- configurations
@@ -160,7 +161,8 @@ def by_id(frame, column):
 
 
 def assert_bookkeeping(vector, rtol=1e-12):
-    total = vector["target_mass"] + vector["front_mass"] + vector["rear_mass"] + vector["lost"]
+    total = (vector["target_mass"] + vector["front_mass"] + vector["rear_mass"] + vector["lost"]
+             + vector["lodged_mass"])
     assert abs(total - vector["initial_mass"]) <= rtol * vector["initial_mass"], vector
 
 
@@ -406,6 +408,53 @@ def test_slab_speed_puts_slow_fragments_in_the_slab_by_position(tmp_path):
     assert "compute ej0 sph/ejecta: slab speed" not in result.output
 
 
+def test_lodged_speed_counts_slow_fragments_in_the_slab_apart(tmp_path):
+    """Debris lodged in a hole moves back and forth at a few m/s (the axisymmetric v5_t2 lump:
+    +7.7 to -2.6 m/s) and sits anywhere in the slab: with lodged_speed 100 a fragment inside the
+    slab (z in [-3, 0] spacings) slower than 100 m/s along z is lodged
+    debris (class 3): neither front nor rear ejecta, not in the ejecta's momentum, energy,
+    largest fragment or local rows; a faster one and any fragment outside the slab are ejecta as
+    before. On 2 ranks; the same configuration without the keyword has no lodged debris."""
+    atoms = Atoms().block((0, 0, -3), (7, 7, 0), 1)           # the target body
+    atoms.add([(11, 0, -1)], 2, (0.0, 0.0, -7.7))             # front half, moving down slowly
+    atoms.add([(11, 4, -1.5)], 2, (0.0, 0.0, 2.6))            # the mid-plane, moving up slowly
+    atoms.add([(11, 2, -2.5)], 2, (0.0, 0.0, 99.0))           # rear half, just below the speed
+    atoms.add([(11, 7, -1)], 2, (0.0, 0.0, -450.0))           # front half, leaving at 450 m/s
+    atoms.add([(11, 7, -4)], 2, (0.0, 0.0, 3.0))              # below the rear surface, slow
+    atoms.block((14, 0, 3), (15, 1, 4), 2, (0.0, 0.0, 2.0))   # 8 atoms above the front, slow
+    extra = ("compute ej0 all sph/ejecta\n"
+             "fix at all ave/time 1 1 1 c_ej0[*] file ej0.txt format \" %.17g\"\n")
+    vector, frame, (pos, types, vel, ids), result = run_constructed(
+        tmp_path, atoms, ((-1, 17), (-1, 9), (-6, 6)), nprocs=2,
+        compute="compute ej all sph/ejecta lodged_speed 100", extra=extra)
+    m2 = MASS[2]
+    assert vector["fragments"] == 7
+    assert (vector["lodged_count"], vector["front_count"], vector["rear_count"]) == (3, 1, 2)
+    assert vector["lodged_mass"] == pytest.approx(3 * m2, rel=1e-12)
+    assert vector["front_mass"] == pytest.approx(8 * m2, rel=1e-12)
+    assert vector["rear_mass"] == pytest.approx(2 * m2, rel=1e-12)
+    assert vector["momentum"] == pytest.approx(m2 * (8 * 2.0 - 450.0 + 3.0), rel=1e-12)
+    assert vector["kinetic"] == pytest.approx(0.5 * m2 * (8 * 4.0 + 450.0 ** 2 + 9.0), rel=1e-12)
+    assert vector["largest_mass"] == pytest.approx(8 * m2, rel=1e-12)
+    assert vector["local_atoms"] == 10 and vector["local_max_mass"] == pytest.approx(8 * m2)
+    assert_bookkeeping(vector)
+    # without the keyword every fragment is front or rear ejecta
+    plain = [float(w) for w in (tmp_path / "ej0.txt").read_text().splitlines()[-1].split()[1:]]
+    assert plain[12:14] == [0.0, 0.0]
+    assert plain[1] + plain[3] == pytest.approx(13 * m2, rel=1e-12)
+    # per atom: the single atoms, by their (z, v_z)
+    order = np.argsort(ids)
+    z, vz = pos[order, 2] / A, vel[order, 2]
+    classes = by_id(frame, "c_ej[2]")
+    expected = {(-1.0, -7.7): 3, (-1.5, 2.6): 3, (-2.5, 99.0): 3, (-1.0, -450.0): 2, (-4.0, 3.0): 2}
+    single = (by_id(frame, "type") == 2) & (z < 0)
+    assert single.sum() == 5
+    for k in np.flatnonzero(single):
+        assert classes[k] == expected[(round(z[k], 6), vz[k])], (z[k], vz[k])
+    assert "compute ej sph/ejecta: lodged speed 100: fragments inside the plate's slab" in result.output
+    assert "compute ej0 sph/ejecta: lodged speed" not in result.output
+
+
 def test_atoms_that_leave_the_box_are_lost_mass(tmp_path):
     # a 2^3 projectile blob flies out of the fixed box through +x; thermo_modify lost ignore
     atoms = Atoms().block((0, 0, 0), (5, 5, 2), 1).block((9, 0, 0), (10, 1, 1), 2, (2000.0, 0, 0))
@@ -478,13 +527,17 @@ def run_bad(tmp_path, compute, deck=None):
 @pytest.mark.parametrize("compute,expected", [
     ("compute ej all sph/ejecta linking 1e-4",
      ["Unknown compute sph/ejecta keyword linking",
-      "expected cutoff, target, surfaces, axis, initial_mass, symmetry or slab_speed"]),
+      "expected cutoff, target, surfaces, axis, initial_mass, symmetry, slab_speed or lodged_speed"]),
     ("compute ej all sph/ejecta slab_speed -1",
      ["Compute sph/ejecta slab_speed -1 must be >= 0", "a speed"]),
     ("compute ej all sph/ejecta slab_speed -0.5 cutoff 1.5e-4",
      ["Compute sph/ejecta slab_speed -0.5 must be >= 0"]),
     ("compute ej all sph/ejecta slab_speed", ["compute sph/ejecta",
                                               "keyword slab_speed needs 1 value"]),
+    ("compute ej all sph/ejecta lodged_speed 0",
+     ["Compute sph/ejecta lodged_speed 0 must be > 0", "lodged debris"]),
+    ("compute ej all sph/ejecta slab_speed 1 lodged_speed 100",
+     ["Compute sph/ejecta slab_speed 1 and lodged_speed 100: give one of them"]),
     ("compute ej all sph/ejecta slab_speed fast",
      ["Expected floating point parameter instead of 'fast'"]),
     ("compute ej all sph/ejecta cutoff 0", ["Compute sph/ejecta cutoff 0 must be > 0"]),

@@ -29,7 +29,8 @@ TINY = {"resolution": "quick", "dx": 0.1, "side": 2, "thickness": 1, "speed": 5,
         "every": 20, "dumpevery": 40, "restartevery": 40, "digits": 17, "potentials": POTENTIALS}
 EJECTA = ["front_fragments", "front_ejecta_mass", "rear_fragments", "rear_ejecta_mass",
           "all_fragments", "largest_fragment_mass", "largest_fragment_diameter", "ejecta_momentum",
-          "ejecta_kinetic_energy", "lost_mass", "target_mass", "initial_mass"]
+          "ejecta_kinetic_energy", "lost_mass", "target_mass", "initial_mass", "lodged_fragments",
+          "lodged_mass"]
 COLUMNS = ("id type x y z vx vy vz density pressure temperature plastic_strain von_mises_stress "
            "smoothing_length fragment_id ejecta_class damage").split()
 THERMO = ("Step Time Dt Atoms CPU internal_energy kinetic_energy total_energy max_pressure "
@@ -78,7 +79,7 @@ def test_tiny_case_reaches_its_time_and_prints_the_ejecta(uninterrupted):
     assert first["front_fragments"][0] == 1
     assert first["front_ejecta_mass"][0] == pytest.approx(sphere, rel=1e-9)
     total = (last["front_ejecta_mass"] + last["rear_ejecta_mass"] + last["lost_mass"]
-             + last["target_mass"])
+             + last["target_mass"] + last["lodged_mass"])
     np.testing.assert_allclose(total, last["initial_mass"], rtol=1e-9)
     assert last["initial_mass"][0] == pytest.approx(4410 * 2703.0e-12 + sphere, rel=1e-9)
     assert last["lost_mass"].max() == 0.0
@@ -247,7 +248,8 @@ def test_deck_writes_a_complete_run_record(tmp_path):
     assert (case["dx_mm"], case["side_mm"], case["diameter_mm"], case["edges"]) == (0.25, 2, 0.75,
                                                                                      "free")
     assert physics == {"temperature": "thermal", "melt": "lindemann", "spall": "material",
-                       "softening": "off", "slab_speed_m_s": 1.0}
+                       "softening": "off", "slab_speed_m_s": 0.0,
+                       "lodged_speed_m_s": 100.0}
     assert case["material_file"] == f"{POTENTIALS}/Al_literature.sphimpact"
     assert case["material_sha256"] == "0" * 64 and record["software"]["commit"] == "abc1234"
     assert record["software"]["lammps_version"] > 20200000
@@ -335,7 +337,8 @@ def test_quarter_and_half_models_are_the_full_model_on_their_lattice(tmp_path):
         assert run.last("Atoms") * parts == full.last("Atoms")
         assert f"symmetry {name}" in (tmp_path / name / "impact.done").read_text()
         assert f"sph/ejecta: symmetry {name}" in output
-        for column in ("front_ejecta_mass", "rear_ejecta_mass", "target_mass", "initial_mass"):
+        for column in ("front_ejecta_mass", "rear_ejecta_mass", "target_mass", "initial_mass",
+                       "lodged_mass"):
             np.testing.assert_allclose(run[column], full[column], rtol=1e-9,
                                        atol=1e-9 * full.last("initial_mass"),
                                        err_msg=f"{name} {column}")
@@ -345,7 +348,7 @@ def test_quarter_and_half_models_are_the_full_model_on_their_lattice(tmp_path):
         np.testing.assert_allclose(parts * run["failed_particles"], full["failed_particles"],
                                    rtol=0)
         total = (run["front_ejecta_mass"] + run["rear_ejecta_mass"] + run["lost_mass"]
-                 + run["target_mass"])
+                 + run["target_mass"] + run["lodged_mass"])
         np.testing.assert_allclose(total, run["initial_mass"], rtol=1e-12)
     # the projectile has hit: there is damage and ejecta to compare
     assert full.last("failed_particles") > 0

@@ -304,6 +304,32 @@ TEST(ClassifyEjecta, AtTheSlabSpeedByPositionJustAboveBySign)
   EXPECT_EQ(classifyEjecta(std::nextafter(-0.5e-3, -1.0), v, plate, v), REAR);
 }
 
+// The v5_t2 lump of the axisymmetric model (0.05 mm, 2 mm plate: atoms at z = -2.0 ... -0.05 mm,
+// mid-plane -1.025 mm): 57 failed rings at z_c = -1.074 mm moving at +7.7 to -2.6 m/s over the
+// last 10 us of its 30 us; the slab speed 1 m/s still lets it change side. With the lodged speed
+// 100 m/s it is lodged whatever the sign and size of its rattle, and neither front nor rear.
+TEST(ClassifyEjecta, DebrisSlowerThanTheLodgedSpeedInsideTheSlabIsLodged)
+{
+  const PlateSurfaces thick{-2.0e-3, -0.05e-3};
+  for (double v : {7.7, 2.1, 0.0, -0.01, -2.6, 99.0, -100.0})
+    EXPECT_EQ(classifyEjecta(-1.074e-3, v, thick, 0.0, 100.0), LODGED) << v;
+  for (double v : {7.7, -2.6}) EXPECT_NE(classifyEjecta(-1.074e-3, v, thick, 1.0), LODGED) << v;
+  // the same lump on either side of the mid-plane, at the surfaces: lodged
+  for (double z : {-1.0e-3, -1.025e-3, -1.1e-3, -2.0e-3, -0.05e-3})
+    EXPECT_EQ(classifyEjecta(z, 3.0, thick, 0.0, 100.0), LODGED) << z;
+  // leaving the slab faster than the lodged speed: by the sign of its velocity
+  const double above = std::nextafter(100.0, 200.0);
+  EXPECT_EQ(classifyEjecta(-1.074e-3, above, thick, 0.0, 100.0), FRONT);
+  EXPECT_EQ(classifyEjecta(-1.074e-3, -above, thick, 0.0, 100.0), REAR);
+  EXPECT_EQ(classifyEjecta(-0.1e-3, -450.0, thick, 0.0, 100.0), REAR);
+  // outside the slab: by position whatever its speed (a scab creeping off the rear at 2 m/s)
+  EXPECT_EQ(classifyEjecta(-2.1e-3, 2.0, thick, 0.0, 100.0), REAR);
+  EXPECT_EQ(classifyEjecta(0.1e-3, -2.0, thick, 0.0, 100.0), FRONT);
+  // lodged speed 0 (the default): no fragment is lodged, at rest or not
+  for (double v : {0.0, -0.0, 1.0, -1.0})
+    EXPECT_NE(classifyEjecta(-1.074e-3, v, thick, 0.0, 0.0), LODGED) << v;
+}
+
 TEST(ClassifyEjecta, ZeroSlabSpeedIsTheSignRule)
 {
   // V = 0 (and the default) gives exactly the classes of the rule before the slab speed, at rest,
@@ -412,6 +438,46 @@ TEST(ClassifyFragments, SlabSpeedKeepsLodgedDebrisInOneClass)
     EXPECT_EQ(zero.rear_mass, old.rear_mass);
     EXPECT_EQ(zero.front_count, old.front_count);
   }
+}
+
+// Lodged debris in the sums: not front, not rear, not in the ejecta's momentum, energy or largest
+// fragment; target + front + rear + lodged is the mass of all fragments.
+TEST(ClassifyFragments, LodgedDebrisIsCountedApart)
+{
+  const PlateSurfaces thick{-2.0e-3, -0.05e-3};
+  const double lump = 1.6e-6;    // kg, larger than any ejecta fragment
+  for (double v : {7.7, -2.6}) {
+    const std::vector<FragmentPiece> fragments = {
+        piece(1, 1.0e-3, -1.0e-3, 0.0, 1.0e-3),     // target body
+        piece(4, lump, -1.074e-3, v, lump),         // lodged lump
+        piece(6, 0.2e-6, -1.5e-3, -300.0, 0.2e-6),  // inside, leaving to the rear at 300 m/s
+        piece(8, 0.1e-6, -0.5e-3, 1.5, 0.1e-6),     // lodged, front half
+        piece(9, 0.5e-6, 1.0e-3, 800.0, 0.5e-6),    // front ejecta
+        piece(11, 0.3e-6, -3.0e-3, -2.0, 0.3e-6)};  // rear, out of the slab, slow
+    const EjectaSummary s = classifyFragments(fragments, thick, 2, SymmetryReading(), 0.0, 100.0);
+    const std::vector<FragmentClass> expected = {TARGET, LODGED, REAR, LODGED, FRONT, REAR};
+    EXPECT_EQ(s.classes, expected) << v;
+    EXPECT_EQ(s.lodged_count, 2.0);
+    EXPECT_DOUBLE_EQ(s.lodged_mass, lump + 0.1e-6);
+    EXPECT_DOUBLE_EQ(s.front_mass, 0.5e-6);
+    EXPECT_DOUBLE_EQ(s.rear_mass, 0.5e-6);
+    EXPECT_EQ(s.front_count, 1.0);
+    EXPECT_EQ(s.rear_count, 2.0);
+    EXPECT_EQ(s.fragments, 6.0);
+    double total = 0.0;
+    for (const auto &f : fragments) total += f.mass;
+    EXPECT_DOUBLE_EQ(s.target_mass + s.front_mass + s.rear_mass + s.lodged_mass, total);
+    EXPECT_DOUBLE_EQ(s.largest_mass, 0.5e-6);    // the lump is not an ejecta fragment
+    EXPECT_DOUBLE_EQ(s.momentum, 0.2e-6 * -300.0 + 0.5e-6 * 800.0 + 0.3e-6 * -2.0);
+    EXPECT_DOUBLE_EQ(s.kinetic, 0.5 * (0.2e-6 * 9e4 + 0.5e-6 * 6.4e5 + 0.3e-6 * 4.0));
+  }
+  // without the lodged speed every fragment is front or rear, none lodged
+  const std::vector<FragmentPiece> two = {piece(1, 1.0e-3, -1.0e-3, 0.0, 1.0e-3),
+                                          piece(4, lump, -1.074e-3, 7.7, lump)};
+  const EjectaSummary none = classifyFragments(two, thick, 2);
+  EXPECT_EQ(none.lodged_count, 0.0);
+  EXPECT_EQ(none.lodged_mass, 0.0);
+  EXPECT_DOUBLE_EQ(none.front_mass, lump);
 }
 
 TEST(ClassifyFragments, LargestEjectaTieGoesToTheSmallerId)
