@@ -80,6 +80,8 @@ _ALL = (
            row="front ejecta > 0.1 km/s", column="front, > 0.1 km/s"),
     Answer("rear_fast_ejecta_mass_mg", "rear ejecta mass faster than 0.1 km/s", "mg",
            row="rear ejecta > 0.1 km/s", column="rear, > 0.1 km/s"),
+    Answer("lodged_mass_mg", "lodged debris mass (loose in the plate, slower than 0.1 km/s)", "mg",
+           row="lodged debris", column="lodged"),
     Answer("log_check_max_rel_diff", "ejecta masses against the log, largest relative difference",
            ""),
     Answer("largest_fragment_mass_mg", "largest fragment mass", "mg", row="largest fragment"),
@@ -131,7 +133,7 @@ MATRIX = _group("time_us", "crater_diameter_mm", "crater_diameter_x_mm", "crater
                 "crater_intact_depth_mm", "perforated", "hole_diameter_mm",
                 "rear_crater_diameter_mm", "rear_bulge_height_mm", "rear_bulge_radius_mm",
                 "rear_bulge_diameter_mm", "front_ejecta_mass_mg", "rear_ejecta_mass_mg",
-                "log_check_max_rel_diff", "front_wp_largest_scar_mm", "front_wp_fragments",
+                "lodged_mass_mg", "log_check_max_rel_diff", "front_wp_largest_scar_mm", "front_wp_fragments",
                 "rear_wp_largest_scar_mm", "rear_wp_fragments", "rear_leading_edge_velocity_km_s",
                 "rear_mean_axial_velocity_km_s")
 

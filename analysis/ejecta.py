@@ -1,10 +1,12 @@
 """Ejecta mass, front and rear, from the dump, and its cross-check against the log.
 
 With the class column of compute sph/ejecta (`ejecta_class`, c_ej[2] in older dumps: 0 target
-body, 1 front ejecta, 2 rear ejecta; see doc/compute_sph_ejecta.md) and the particle mass m_i
-of each atom's type (`analysis.case`: the log's `mass` commands, else reference density x dx^3):
+body, 1 front ejecta, 2 rear ejecta, 3 lodged debris; see doc/compute_sph_ejecta.md) and the
+particle mass m_i of each atom's type (`analysis.case`: the log's `mass` commands, else reference
+density x dx^3):
 
-    M_front = sum of m_i over class 1,  M_rear = sum over class 2,  M_target = sum over class 0.
+    M_front = sum of m_i over class 1,  M_rear = sum over class 2,  M_target = sum over class 0,
+    M_lodged = sum over class 3 (debris loose inside the plate's slab: in no answer, but counted).
 
 This is the study's "number of scattered particles x mass per particle", projectile material
 included (as in the compute). The fast part, M_front_fast and M_rear_fast, counts only the
@@ -15,9 +17,9 @@ loses its crater lip, a ring of 2.8 mg of plate material at r = 1.0-1.8 mm movin
 early (doc/results_3d.md, section Read-out time). Fragments: the number of distinct fragment IDs
 (`fragment_id`, c_ej[1]) of the class. `cross_check` compares these with the compute's thermo
 output at the frame's timestep (the deck's names, analysis.columns; c_ej[k] in older logs):
-front_ejecta_mass, rear_ejecta_mass, target_mass (c_ej[2], [4], [11]), front_fragments /
-rear_fragments / all_fragments (c_ej[1], [3], [5]), and M_target + M_front + M_rear + lost_mass
-(c_ej[10]) against the initial mass (initial_mass, c_ej[12], or the compute's log line), whichever
+front_ejecta_mass, rear_ejecta_mass, target_mass, lodged_mass (c_ej[2], [4], [11], [14]),
+front_fragments / rear_fragments / all_fragments (c_ej[1], [3], [5]), and M_target + M_front +
+M_rear + M_lodged + lost_mass (c_ej[10]) against the initial mass (initial_mass, c_ej[12], or the compute's log line), whichever
 the log has; for a compute of another ID, its c_ID[k].
 
 Axisymmetric model: m_i is each ring's own mass (the dump's `mass` column), so the sums are the
@@ -54,16 +56,18 @@ class EjectaMasses:
     fast_speed: float = FAST_SPEED   # m/s
     # the axisymmetric model: its fragments are sets of rings, the counts are not reported
     axisymmetric: bool = False
+    lodged: float = 0.0           # kg, lodged debris (class 3): neither front nor rear ejecta
 
     @property
     def total(self) -> float:
-        return self.front + self.rear + self.target
+        return self.front + self.rear + self.target + self.lodged
 
     def summary(self) -> dict[str, object]:
         mg = 1e6
         refused = needs_3d(RZ_FRAGMENTS) if self.axisymmetric else None
         return {"front_ejecta_mass_mg": self.front * mg, "rear_ejecta_mass_mg": self.rear * mg,
-                "target_mass_mg": self.target * mg, "front_ejecta_particles": self.n_front,
+                "target_mass_mg": self.target * mg, "lodged_mass_mg": self.lodged * mg,
+                "front_ejecta_particles": self.n_front,
                 "rear_ejecta_particles": self.n_rear,
                 "front_fragments": refused if refused is not None else self.fragments_front,
                 "rear_fragments": refused if refused is not None else self.fragments_rear,
@@ -91,7 +95,8 @@ def ejecta_masses(case: Case, fast_speed: float = FAST_SPEED) -> EjectaMasses:
     fast = np.sqrt(frame["vx"] ** 2 + frame["vy"] ** 2 + frame["vz"] ** 2) > fast_speed
     fast_sums = [float(masses[(classes == k) & fast].sum()) for k in (1, 2)]
     return EjectaMasses(sums[1], sums[2], sums[0], counts[1], counts[2], counts[0], *fragments,
-                        *fast_sums, fast_speed, case.axisymmetric)
+                        *fast_sums, fast_speed, case.axisymmetric,
+                        lodged=float(masses[classes == 3].sum()))
 
 
 @dataclass
@@ -126,7 +131,7 @@ def cross_check(case: Case, result: EjectaMasses | None = None) -> list[CheckRow
     c = lambda k: columns.ejecta_thermo(cid, k)  # noqa: E731
     rows = []
     pairs = [(2, "front ejecta mass (kg)", result.front), (4, "rear ejecta mass (kg)", result.rear),
-             (11, "target mass (kg)", result.target)]
+             (11, "target mass (kg)", result.target), (14, "lodged mass (kg)", result.lodged)]
     if result.fragments_front is not None:
         pairs += [(1, "front ejecta fragments", result.fragments_front),
                   (3, "rear ejecta fragments", result.fragments_rear),
@@ -137,8 +142,8 @@ def cross_check(case: Case, result: EjectaMasses | None = None) -> list[CheckRow
     scale = 1.0
     if info.planes and not info.full_reading:
         scale = float(1 << len(info.planes))
-        pairs = [q for q in pairs if q[0] in (2, 4, 11)]    # fragment counts do not scale
-    masses_k = (2, 4, 10, 11, 12)
+        pairs = [q for q in pairs if q[0] in (2, 4, 11, 14)]    # fragment counts do not scale
+    masses_k = (2, 4, 10, 11, 12, 14)
     for k, name, value in pairs:
         if c(k) in row:
             rows.append(CheckRow(name, float(value), row[c(k)] * (scale if k in masses_k else 1.0)))
@@ -148,7 +153,7 @@ def cross_check(case: Case, result: EjectaMasses | None = None) -> list[CheckRow
     elif c(12) in row and initial is not None:
         initial *= scale
     if c(10) in row and initial is not None:
-        rows.append(CheckRow("target + ejecta + lost mass (kg) vs initial mass",
+        rows.append(CheckRow("target + ejecta + lodged + lost mass (kg) vs initial mass",
                              result.total + scale * row[c(10)], float(initial)))
     if not rows:
         old = columns.thermo_alias(c(2)), columns.thermo_alias(c(4))

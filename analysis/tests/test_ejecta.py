@@ -51,6 +51,36 @@ def test_masses_by_class_and_type(tmp_path):
     assert (result.fragments_front, result.fragments_rear, result.fragments_all) == (3, 2, 6)
 
 
+def test_lodged_debris_is_in_no_answer_but_in_the_bookkeeping(tmp_path):
+    """Class 3 (lodged debris of compute sph/ejecta lodged_speed): neither front nor rear ejecta,
+    nor target; the sum against the initial mass includes it, and its mass is cross-checked
+    against the log's lodged_mass (c_ej[14])."""
+    last, n_plate = _last()
+    lodged = particles(np.arange(3) * DX, np.full(3, 2 * DX), np.full(3, -8 * DX), cls=3,
+                       fragment=31)
+    write_dump(tmp_path / "dump.sphere_plate", [(0, 0.0, first_frame(10, 4)),
+                                                (STEP, 1e-6, join(last, lodged))])
+    front, rear, target = 7 * M1 + 2 * M2, 5 * M1 + 4 * M2, n_plate * M1 + 3 * M2
+    values = {"c_ej[2]": front, "c_ej[4]": rear, "c_ej[5]": 7, "c_ej[10]": 0.0,
+              "c_ej[11]": target, "c_ej[14]": 3 * M1}
+    write_log(tmp_path / "log.lammps", STEP, values, surfaces=(-10 * DX, -7 * DX),
+              initial_mass=front + rear + target + 3 * M1)
+    case = load_case(tmp_path)
+    result = ejecta_masses(case)
+    assert result.front == pytest.approx(front, rel=1e-12)
+    assert result.rear == pytest.approx(rear, rel=1e-12)
+    assert result.target == pytest.approx(target, rel=1e-12)
+    assert result.lodged == pytest.approx(3 * M1, rel=1e-12)
+    assert result.summary()["lodged_mass_mg"] == pytest.approx(3 * M1 * 1e6, rel=1e-12)
+    rows = {r.quantity: r for r in cross_check(case, result)}
+    assert "lodged mass (kg)" in rows
+    assert all(abs(r.relative) < 1e-9 for r in rows.values()), rows
+    # a dump without its lodged particles would not balance: the check sees the difference
+    write_dump(tmp_path / "dump.sphere_plate", [(0, 0.0, first_frame(10, 4)), (STEP, 1e-6, last)])
+    rows = {r.quantity: r for r in cross_check(load_case(tmp_path))}
+    assert abs(rows["target + ejecta + lodged + lost mass (kg) vs initial mass"].relative) > 1e-3
+
+
 def test_masses_without_log_from_density(tmp_path):
     front, _, _ = _write(tmp_path)
     (tmp_path / "log.lammps").unlink()
@@ -64,7 +94,7 @@ def test_cross_check_agrees_with_the_log(tmp_path):
     rows = {r.quantity: r for r in cross_check(load_case(tmp_path))}
     assert set(rows) == {"front ejecta mass (kg)", "rear ejecta mass (kg)", "target mass (kg)",
                          "fragments (target included)",
-                         "target + ejecta + lost mass (kg) vs initial mass"}
+                         "target + ejecta + lodged + lost mass (kg) vs initial mass"}
     assert all(abs(r.relative) < 1e-9 for r in rows.values())
 
 

@@ -90,7 +90,7 @@ def test_front_and_rear_ejecta_masses_of_rings(tmp_path):
     rows = cross_check(case, m)
     assert {r.quantity for r in rows} == {"front ejecta mass (kg)", "rear ejecta mass (kg)",
                                           "target mass (kg)",
-                                          "target + ejecta + lost mass (kg) vs initial mass"}
+                                          "target + ejecta + lodged + lost mass (kg) vs initial mass"}
     assert max(abs(r.relative) for r in rows) < 1e-9
 
 
