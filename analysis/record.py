@@ -42,8 +42,8 @@ NAME_PATTERN = r"v(?P<speed>\d+(?:\.\d*)?)_t(?P<thickness>\d+(?:\.\d*)?)"
 # the analysis reads the last two as the full model they mirror) or rz (axisymmetric)
 IDENTITY = ("speed_km_s", "thickness_mm", "diameter_mm", "materials", "material_sha256",
             "plate_material", "projectile_material", "dx_mm", "side_mm", "plate", "edges", "model", "x0_mm", "y0_mm", "temperature",
-            "melt", "spall", "softening")
-PHYSICS = ("temperature", "melt", "spall", "softening")
+            "melt", "spall", "softening", "friction")
+PHYSICS = ("temperature", "melt", "spall", "softening", "friction")
 # what answers without a record are taken to be: the study's geometry, the only one the
 # repository ran before the record
 LEGACY = {"diameter_mm": 1.0, "materials": "literature", "plate_material": "Al6061-T6",
@@ -169,6 +169,9 @@ def identity_from_record(name: str, record: dict) -> Identity:
     case, physics = record.get("case", {}), record.get("physics", {})
     values = {key: case.get(key, physics.get(key)) for key in IDENTITY if key != "model"}
     values["model"] = model_of_symmetry(case.get("symmetry"))
+    # a record of the deck before its friction variable: fix sph/damage's default, none
+    if physics and values.get("friction") is None:
+        values["friction"] = 0.0
     if values.get("material_sha256") == "unknown":
         values["material_sha256"] = None
     return Identity(name, values, True)

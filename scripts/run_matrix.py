@@ -155,9 +155,9 @@ SETTINGS = (("speed_km_s", "speed", None), ("thickness_mm", "thickness", None),
             ("projectile_material", "projectile_material", "Al2024-T3"),
             ("temperature", "temperature", "thermal"),
             ("melt", "melt", "lindemann"), ("spall", "spall", "material"),
-            ("softening", "softening", "crack_band"))
+            ("softening", "softening", "crack_band"), ("friction", "friction", 0.0))
 NUMBERS = {"speed_km_s", "thickness_mm", "diameter_mm", "dx_mm", "side_mm", "x0_mm", "y0_mm",
-           "xshift", "yshift", "zshift"}
+           "xshift", "yshift", "zshift", "friction"}
 MATERIAL_FILE = "material_file"
 # deck variables the runner sets itself (its own options, or the resume machinery)
 RUNNER_VARIABLES = {"speed": "--speeds", "thickness": "--thicknesses", "time": "--time",

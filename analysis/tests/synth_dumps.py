@@ -276,7 +276,7 @@ RECORD_CASE = {"speed_km_s": 5.0, "thickness_mm": 1.0, "diameter_mm": 1.0, "dx_m
                "material_sha256": "unknown", "plate_material": "Al6061-T6",
                "projectile_material": "Al2024-T3", "rho1_kg_m3": 2703.0, "rho2_kg_m3": 2785.0}
 RECORD_PHYSICS = {"temperature": "thermal", "melt": "lindemann", "spall": "material",
-                  "softening": "crack_band", "slab_speed_m_s": 0.0,
+                  "softening": "crack_band", "friction": 0.0, "slab_speed_m_s": 0.0,
                   "lodged_speed_m_s": 100.0}
 
 

@@ -248,7 +248,7 @@ def test_deck_writes_a_complete_run_record(tmp_path):
     assert (case["dx_mm"], case["side_mm"], case["diameter_mm"], case["edges"]) == (0.25, 2, 0.75,
                                                                                      "free")
     assert physics == {"temperature": "thermal", "melt": "lindemann", "spall": "material",
-                       "softening": "off", "slab_speed_m_s": 0.0,
+                       "softening": "off", "friction": 0.0, "slab_speed_m_s": 0.0,
                        "lodged_speed_m_s": 100.0}
     assert case["material_file"] == f"{POTENTIALS}/Al_literature.sphimpact"
     assert case["material_sha256"] == "0" * 64 and record["software"]["commit"] == "abc1234"
@@ -366,6 +366,18 @@ def test_bad_symmetric_decks(tmp_path, variables, message):
     rc, output = deck_error(tmp_path, dict(TINY, **variables))
     assert rc != 0 or "ERROR" in output
     assert message in output, output[-2000:]
+
+
+def test_friction_reaches_fix_sph_damage_and_needs_the_crack_band(tmp_path):
+    """-var friction: fix sph/damage's friction with the crack band (its log line), in the run
+    record; with softening off the fix's own error, not a silently frictionless run."""
+    given = dict(TINY, dx=0.25, time=0.02, friction=0.6)
+    out = lmp(tmp_path / "with", given)
+    assert "friction 0.6" in out
+    assert json.loads((tmp_path / "with" / "run.json").read_text())["physics"]["friction"] == 0.6
+    rc, output = deck_error(tmp_path / "off", dict(given, softening="off"))
+    assert rc != 0 or "ERROR" in output
+    assert "Fix sph/damage friction needs softening crack_band" in output, output[-2000:]
 
 
 def test_matrix_runner_symmetry(tmp_path):
