@@ -194,8 +194,10 @@ void ComputeSPHEjecta::init()
   reading = SymmetryReading();
   auto fixes = modify->get_fix_by_style("^sph/impact$");
   rz = false;
+  impact = nullptr;
   if (fixes.size() == 1) {
     const auto *fix = static_cast<FixSPHImpact *>(fixes[0]);
+    impact = fix;
     planes = fix->symmetry_planes();
     // RZ: the axis is no symmetry plane of the masses (a ring's mass is the whole ring's), and
     // the plate normal is the axis of symmetry
@@ -389,6 +391,11 @@ bool ComputeSPHEjecta::is_target(int i) const
 double ComputeSPHEjecta::mass_spacing(int i) const
 {
   if (!rz) return std::cbrt(atom_mass(i) / reference_density(i));
+  // RZ: the ring's reference spacing, which fix sph/impact keeps (in restart files too). The
+  // spacing of its mass at its present radius changes as the ring moves: a run resumed from a
+  // restart file took a default linking length 4-5 % shorter than the original run's in the
+  // axisymmetric impact matrix, and split off more rings from the target body
+  if (impact && impact->has_state(i)) return impact->reference_spacing(i);
   return std::sqrt(Axisymmetric::ringArea(atom_mass(i), atom->x[i][0], reference_density(i)));
 }
 

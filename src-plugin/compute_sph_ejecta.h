@@ -23,6 +23,7 @@ ComputeStyle(sph/ejecta,SPHImpact::ComputeSPHEjecta);
 namespace SPHImpact {
 
 class PairSPHImpact;
+class FixSPHImpact;
 
 // Global vector of compute sph/ejecta (c_ID[1] ... c_ID[12]).
 namespace EjectaVector {
@@ -87,6 +88,7 @@ class ComputeSPHEjecta : public LAMMPS_NS::Compute {
   // (m/(2 pi r rho0))^(1/2) for a ring of an axisymmetric model (fix sph/impact geometry rz)
   double mass_spacing(int i) const;
   bool rz = false;    // fix sph/impact geometry rz: the atoms are rings, their masses the rings'
+  const FixSPHImpact *impact = nullptr;    // fix sph/impact, if there is one
 
   void first_init();
   void log_symmetry() const;

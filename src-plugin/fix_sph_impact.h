@@ -127,6 +127,9 @@ class FixSPHImpact : public LAMMPS_NS::Fix {
   bool rz() const { return model_geometry == Geometry::RZ; }
   // the reference spacing dp0 of atom i (owned or ghost): cbrt(SIZE0) in 3D, sqrt(SIZE0) in RZ
   double reference_spacing(int i) const;
+  // whether owned atom i has its state yet (set at the setup of the first run, or read back from
+  // a restart file): before it, reference_spacing(i) is not defined
+  bool has_state(int i) const { return state && state[i][Column::INITIALISED] > 0.0; }
   // the radius at which the hoop terms of atom i are evaluated (RZ)
   double hoop_radius(int i) const;
 

@@ -14,12 +14,14 @@ independently of the code:
 * the impact deck in RZ gives the same answer on 1 and 2 ranks and after a restart.
 # ctest: mpi
 """
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from analysis.dumpio import iter_dump, read_last_frame
+from analysis.lammps_log import parse_thermo
 from analysis.references.materials import Hugoniot
 from analysis.references.shock import symmetric_impact_state
 from deckrun import (LITERATURE, POTENTIALS, REPO, block_deck, deck_head, run_deck, run_ok,
@@ -291,6 +293,20 @@ def test_impact_deck_on_1_and_2_ranks_and_after_a_restart(tmp_path):
             difference = np.abs(other[column] - values).max() / scale
             print(f"{name} {column}: {difference:.2e}")
             assert difference < 1e-9, f"{name}: {column} differs by {difference:.2e}"
+    # compute sph/ejecta takes the same linking length in the resumed run as in the original
+    # (from the rings' reference spacing, not from their radius now: 4-5 % shorter in the matrix's
+    # extended runs before), and so the same fragments and ejecta to round-off
+    lengths = [re.findall(r"sph/ejecta: linking length (\S+),", (tmp_path / name / "log.lammps")
+                          .read_text()) for name in ("np1", "restart")]
+    assert len(lengths[0]) == 1 and lengths[1], lengths
+    assert set(lengths[1]) == set(lengths[0]), lengths
+    rows = {name: parse_thermo((tmp_path / name / "log.lammps").read_text())[-1]
+            for name in ("np1", "restart")}
+    for column in ("front_ejecta_mass", "rear_ejecta_mass", "target_mass", "lodged_mass",
+                   "all_fragments"):
+        np.testing.assert_allclose(rows["restart"].last(column), rows["np1"].last(column),
+                                   rtol=1e-9, atol=1e-12 * rows["np1"].last("initial_mass"),
+                                   err_msg=column)
 
 
 # ---------------------------------------------------------------- bad input
