@@ -25,7 +25,7 @@ namespace SPHImpact {
 class PairSPHImpact;
 class FixSPHImpact;
 
-// Global vector of compute sph/ejecta (c_ID[1] ... c_ID[12]).
+// Global vector of compute sph/ejecta (c_ID[1] ... c_ID[14]).
 namespace EjectaVector {
   enum { FRONT_COUNT, FRONT_MASS, REAR_COUNT, REAR_MASS, FRAGMENTS, LARGEST_MASS,
          LARGEST_DIAMETER, MOMENTUM, KINETIC, LOST_MASS, TARGET_MASS, INITIAL_MASS,
@@ -85,7 +85,9 @@ class ComputeSPHEjecta : public LAMMPS_NS::Compute {
   double atom_mass(int i) const;
   double reference_density(int i) const;
   // the particle spacing that atom i's mass gives at its reference density: (m/rho0)^(1/3), or
-  // (m/(2 pi r rho0))^(1/2) for a ring of an axisymmetric model (fix sph/impact geometry rz)
+  // for a ring of an axisymmetric model (fix sph/impact geometry rz) its reference spacing
+  // (m/(2 pi r0 rho0))^(1/2) at its radius of creation r0 (fix sph/impact's state; before the
+  // fix has state, at the first run, the ring is at r0)
   double mass_spacing(int i) const;
   bool rz = false;    // fix sph/impact geometry rz: the atoms are rings, their masses the rings'
   const FixSPHImpact *impact = nullptr;    // fix sph/impact, if there is one
