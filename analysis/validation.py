@@ -761,11 +761,16 @@ def _late_section(late: list[Case], early_rows: dict[str, list[dict]], late_dir,
     w = text.append
     dx = sorted({f"{c.get('dx_mm'):g}" for c in late if c.get("dx_mm") is not None})
     w("\n## 7. Read later: the read-out time study\n")
+    def side(c):
+        record = c.get("run_record")
+        return record.get("case", {}).get("side_mm") if isinstance(record, dict) else None
+    sides = sorted({f"{side(c):g}" for c in late if side(c) is not None})
+    models = sorted({str(c.get("symmetry")) for c in late if c.get("symmetry")})
     w(f"The same comparisons for the {len(late)} cases of the read-out time study in "
-      f"`{_display(late_dir)}` ({', '.join(dx) or '?'} mm spacing; doc/results_3d.md, section Read-out "
-      "time, says on which plate and to which cap they were run), each read at the last time "
-      "it was run to. The last column is the same comparison in sections 1-4, at the preset's "
-      "time.\n")
+      f"`{_display(late_dir)}` ({', '.join(dx) or '?'} mm spacing, plate side "
+      f"{', '.join(sides) or '?'} mm, symmetry {', '.join(models) or '?'}), each read at the last "
+      "time it was run to. The last column is the same comparison in sections 1-4, at the "
+      "preset's time.\n")
     b_rows = late_rows(ballistic_rows(late), late, early_rows["ballistic"], "ours", partners)
     w(_table([{k: v for k, v in row.items() if k != "P_inf (mm)"} for row in b_rows]))
     d_rows = late_rows(depth_rows(late, thickest), late, early_rows["depth"], "depth (mm)",
