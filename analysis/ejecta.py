@@ -80,7 +80,7 @@ def ejecta_masses(case: Case, fast_speed: float = FAST_SPEED) -> EjectaMasses:
     """Masses by class; the fast part: particles faster than fast_speed (m/s)."""
     classes = case.classes
     masses = case.masses
-    sums = [float(masses[classes == k].sum()) for k in (0, 1, 2)]
+    sums = [float(masses[classes == k].sum()) for k in (0, 1, 2, 3)]    # 3: lodged debris
     counts = [int((classes == k).sum()) for k in (0, 1, 2)]
     fragments = [None, None, None]
     # RZ: no counts (the compute's fragments are sets of rings; module docstring), so the
@@ -95,8 +95,7 @@ def ejecta_masses(case: Case, fast_speed: float = FAST_SPEED) -> EjectaMasses:
     fast = np.sqrt(frame["vx"] ** 2 + frame["vy"] ** 2 + frame["vz"] ** 2) > fast_speed
     fast_sums = [float(masses[(classes == k) & fast].sum()) for k in (1, 2)]
     return EjectaMasses(sums[1], sums[2], sums[0], counts[1], counts[2], counts[0], *fragments,
-                        *fast_sums, fast_speed, case.axisymmetric,
-                        lodged=float(masses[classes == 3].sum()))
+                        *fast_sums, fast_speed, case.axisymmetric, lodged=sums[3])
 
 
 @dataclass

@@ -761,10 +761,8 @@ def _late_section(late: list[Case], early_rows: dict[str, list[dict]], late_dir,
     w = text.append
     dx = sorted({f"{c.get('dx_mm'):g}" for c in late if c.get("dx_mm") is not None})
     w("\n## 7. Read later: the read-out time study\n")
-    def side(c):
-        record = c.get("run_record")
-        return record.get("case", {}).get("side_mm") if isinstance(record, dict) else None
-    sides = sorted({f"{side(c):g}" for c in late if side(c) is not None})
+    known = [c.identity.get("side_mm") for c in late if c.identity is not None]
+    sides = sorted({f"{side:g}" for side in known if side is not None})
     models = sorted({str(c.get("symmetry")) for c in late if c.get("symmetry")})
     w(f"The same comparisons for the {len(late)} cases of the read-out time study in "
       f"`{_display(late_dir)}` ({', '.join(dx) or '?'} mm spacing, plate side "
