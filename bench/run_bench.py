@@ -3,13 +3,15 @@
 
     /usr/bin/python3 bench/run_bench.py [--sizes small,medium] [--ranks 1,2] [--steps N]
                                         [--warmup N] [--repeat N] [--out bench/results]
-                                        [--no-peer]
+                                        [--no-peer] [--baseline PLUGIN]
 
 Runs examples/sphere_plate/in.sphere_plate (through bench/in.bench: the deck's own run is a short
 warm-up, then a measured run of --steps steps) at each named size on each MPI rank count, one run
 after the other, and right after each of them the same problem in LAMMPS' MACHDYN package
 (bench/in.peer_tlsph, pair smd/tlsph; --no-peer skips it), and writes a Markdown table and a CSV
-to <out>/<date>-<host>.{md,csv}, with the LAMMPS logs in <out>/<date>-<host>-logs/. See
+to <out>/<date>-<host>.{md,csv}, with the LAMMPS logs in <out>/<date>-<host>-logs/. With
+--baseline, another build of the plugin (e.g. that of an earlier commit) runs the same problem
+right after each of ours, and the report gives the speed-up of this build over it. See
 bench/README.md for what the columns mean.
 """
 from __future__ import annotations
@@ -175,7 +177,7 @@ def parse_log(result: RunResult, log: Path, time_column: str = "Time") -> None:
 
 
 def run_lammps(result: RunResult, name: str, exe: Path, deck: Path, lmp_vars: dict, args,
-               logdir: Path, time_column: str) -> RunResult:
+               logdir: Path, time_column: str, extra_env: dict | None = None) -> RunResult:
     """One LAMMPS run of `deck` on result.ranks ranks; peak RSS per rank from GNU time -v."""
     work = Path(tempfile.mkdtemp(prefix=f"sph-bench-{name}-", dir="/tmp"))
     log = work / "log.lammps"
@@ -187,7 +189,7 @@ def run_lammps(result: RunResult, name: str, exe: Path, deck: Path, lmp_vars: di
              'exec /usr/bin/time -v -o "$0.$OMPI_COMM_WORLD_RANK" "$@"', str(work / "time")]
     cmd = (["mpirun", "-np", str(result.ranks), "--oversubscribe"] + shlex.split(args.mpirun_args)
            + timed + lmp_args)
-    env = dict(os.environ, **MPI_ENV)
+    env = dict(os.environ, **MPI_ENV, **(extra_env or {}))
     (work / "command").write_text(shlex.join(cmd) + "\n")
     proc = subprocess.run(cmd, cwd=work, env=env, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, text=True)
@@ -215,15 +217,24 @@ def run_name(size: str, ranks: int, repeat: int, args) -> str:
     return f"{size}-np{ranks}" + (f"-r{repeat}" if args.repeat > 1 else "")
 
 
-def run_sph_impact(size: str, ranks: int, repeat: int, args, logdir: Path) -> RunResult:
-    """One run of the impact deck with the plugin (bin/sph-lmp)."""
+def run_sph_impact(size: str, ranks: int, repeat: int, args, logdir: Path,
+                   plugin: str | None = None) -> RunResult:
+    """One run of the impact deck with the plugin (bin/sph-lmp): the build's, or `plugin`."""
     spec = SIZES[size]
-    result = RunResult("sph-impact", size, ranks, repeat, spec["dx"], spec["side"])
+    code = "sph-impact" if plugin is None else BASELINE
+    result = RunResult(code, size, ranks, repeat, spec["dx"], spec["side"])
     lmp_vars = dict(deck=DECK, potentials=POTENTIALS, steps=args.warmup, measure=args.steps,
                     every=args.warmup + args.steps, dx=spec["dx"], side=spec["side"],
                     **FIXED_VARS)
-    return run_lammps(result, run_name(size, ranks, repeat, args), SPH_LMP, WRAPPER, lmp_vars,
-                      args, logdir, "Time")
+    name = run_name(size, ranks, repeat, args)
+    return run_lammps(result, name if plugin is None else f"{BASELINE}-{name}", SPH_LMP, WRAPPER,
+                      lmp_vars, args, logdir, "Time",
+                      None if plugin is None else {"SPH_IMPACT_PLUGIN": plugin})
+
+
+def run_baseline(size: str, ranks: int, repeat: int, args, logdir: Path) -> RunResult:
+    """The same run with the --baseline plugin (bin/sph-lmp's SPH_IMPACT_PLUGIN)."""
+    return run_sph_impact(size, ranks, repeat, args, logdir, plugin=args.baseline)
 
 
 def build_env_value(name: str) -> str:
@@ -260,8 +271,9 @@ def run_machdyn(size: str, ranks: int, repeat: int, args, logdir: Path) -> RunRe
                       lmp_vars, args, logdir, "f_dtfix")
 
 
-CODES = {"sph-impact": run_sph_impact, "machdyn": run_machdyn}    # see PEER COMPARISON above
-OURS, PEER = "sph-impact", "machdyn"
+CODES = {"sph-impact": run_sph_impact, "baseline": run_baseline,    # see PEER COMPARISON above
+         "machdyn": run_machdyn}
+OURS, BASELINE, PEER = "sph-impact", "baseline", "machdyn"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -399,6 +411,36 @@ def comparison_table(results: list[RunResult]) -> str:
     return "\n".join(lines)
 
 
+BASELINE_COLUMNS = [  # (Markdown header, value of (ours, baseline), format)
+    ("size", lambda o, b: o.size, "{}"),
+    ("ranks", lambda o, b: o.ranks, "{}"),
+    ("particle-steps/s/core", lambda o, b: o.particle_steps_per_s_per_core, "{:.3g}"),
+    ("baseline particle-steps/s/core", lambda o, b: b.particle_steps_per_s_per_core, "{:.3g}"),
+    ("speed-up over the baseline", lambda o, b: b.loop_time_s / o.loop_time_s, "{:.3f}"),
+    ("LAMMPS mem B/particle", lambda o, b: o.lammps_mem_bytes_per_particle, "{:.0f}"),
+    ("baseline LAMMPS mem B/particle", lambda o, b: b.lammps_mem_bytes_per_particle, "{:.0f}"),
+    ("peak RSS B/particle", lambda o, b: o.rss_bytes_per_particle, "{:.0f}"),
+    ("baseline peak RSS B/particle", lambda o, b: b.rss_bytes_per_particle, "{:.0f}"),
+]
+
+
+def baseline_table(results: list[RunResult]) -> str:
+    """Best run of this build against the best run of the baseline plugin, per size and ranks."""
+    best = {(r.code, r.size, r.ranks): r for r in results if r.best}
+    lines = ["| " + " | ".join(c[0] for c in BASELINE_COLUMNS) + " |",
+             "|" + "|".join("---" if c[0] == "size" else "---:" for c in BASELINE_COLUMNS) + "|"]
+    for (code, size, ranks), o in best.items():
+        if code != OURS:
+            continue
+        b = best.get((BASELINE, size, ranks))
+        if b is None:
+            cells = [size, str(ranks), "no baseline run"] + [""] * (len(BASELINE_COLUMNS) - 3)
+        else:
+            cells = [fmt(c[1](o, b), c[2]) for c in BASELINE_COLUMNS]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def machine_info() -> dict[str, str]:
     def cmd(*argv: str) -> str:
         try:
@@ -433,6 +475,15 @@ def write_report(path: Path, results: list[RunResult], args, info: dict[str, str
     best = [r for r in results if r.best or r.error]
     table = markdown_table(best)
     peer_table = comparison_table(results) if args.peer else ""
+    base_table = baseline_table(results) if args.baseline else ""
+    base_section = (f"""
+## This build against the baseline plugin
+
+The same runs with the plugin `{args.baseline}` (rows code = baseline above), each right
+after ours; best run of each against the best of the other (speed-up = baseline Loop time / ours):
+
+{base_table}
+""" if args.baseline else "")
     peer_line = ("Peer: the same problem in MACHDYN smd/tlsph (`bench/in.peer_tlsph`, host lmp "
                  "without the plugin),\nright after each sph-impact run, same warm-up and "
                  "measured steps (rows code = machdyn).\n" if args.peer else "")
@@ -487,10 +538,11 @@ than one rank its pairs across the rank boundary are counted on both ranks. "tls
 tlsph's own reference neighbours within its kernel (full count, from the log), which its pair
 loops use instead of the LAMMPS list. "given-up particles" = particles with det F out of tlsph's
 range (molecule ID set to -1, no longer interacting by SPH; they stay in the run).
-""" if args.peer else "Not run in this invocation (--no-peer).\n")
+""" if args.peer else "Not run in this invocation (--no-peer).\n") + base_section
     path.write_text(text)
-    return table + ("\n\nPeer comparison (MACHDYN smd/tlsph):\n\n" + peer_table if args.peer
-                    else "")
+    return (table + ("\n\nPeer comparison (MACHDYN smd/tlsph):\n\n" + peer_table if args.peer
+                     else "")
+            + ("\n\nAgainst the baseline plugin:\n\n" + base_table if args.baseline else ""))
 
 
 def unique_stem(out: Path, stem: str) -> str:
@@ -518,7 +570,15 @@ def main(argv=None) -> int:
     parser.add_argument("--peer", action=argparse.BooleanOptionalAction, default=True,
                         help="also run the MACHDYN smd/tlsph peer (bench/in.peer_tlsph) right "
                              "after each of our runs (default: on; --no-peer skips it)")
+    parser.add_argument("--baseline", metavar="PLUGIN", default=None,
+                        help="another build of the plugin (a *plugin.so file, e.g. of an earlier "
+                             "commit) to run the same problem with right after each of our runs, "
+                             "for the speed-up of this build over it")
     args = parser.parse_args(argv)
+    if args.baseline is not None:
+        args.baseline = str(Path(args.baseline).resolve())
+        if not Path(args.baseline).is_file() or not args.baseline.endswith("plugin.so"):
+            parser.error(f"--baseline {args.baseline}: expected an existing *plugin.so file")
     args.sizes = [s for s in args.sizes.split(",") if s]
     unknown = [s for s in args.sizes if s not in SIZES]
     if unknown:
@@ -544,7 +604,8 @@ def main(argv=None) -> int:
         print(f"run_bench: WARNING: load average {load1:.2f}: the machine is not idle, the "
               "timings will be disturbed", file=sys.stderr)
 
-    codes = {c: f for c, f in CODES.items() if args.peer or c != PEER}
+    codes = {c: f for c, f in CODES.items()
+             if (args.peer or c != PEER) and (args.baseline or c != BASELINE)}
     results: list[RunResult] = []
     for repeat in range(1, args.repeat + 1):
         for size in args.sizes:

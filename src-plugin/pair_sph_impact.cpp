@@ -278,6 +278,14 @@ inline double PairSPHImpact::initial_spacing(int i, double m) const
   return std::cbrt(m / materials[type_material[itype]].density);
 }
 
+inline bool PairSPHImpact::near_symmetry_plane(int i) const
+{
+  const double rc = fix->cutoff();
+  for (const auto &plane : fix->symmetry_planes())
+    if (plane.distance(atom->x[i]) < rc) return true;
+  return false;
+}
+
 /* ----------------------------------------------------------------------
    force-pass term of one pair (a, b): the force on a (b receives minus it), the energy rates of
    both sides, the signal velocity and the XSPH sums. The same arithmetic serves the real pairs of
@@ -303,7 +311,7 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
   // R is exactly zero for a particle without tension (most of them), and then so is its term:
   // skipping it saves two kernel evaluations per pair
   if (stress_epsilon > 0.0 && !failed_pair && !(a.zero_r && b.zero_r)) {
-    double dp0ij = 0.5 * (initial_spacing(a.index, a.m) + initial_spacing(b.index, b.m));
+    double dp0ij = 0.5 * (a.dp0 + b.dp0);
     // RZ: the spacing that goes with the pair's h, dp0 h_ij / h0. A ring that moves out from the
     // axis thins in the r-z plane at constant density (its hoop stretch), and its h follows its
     // cross-section: against the fixed dp0, W(dp0, h_ij) would fall towards zero and f_ij^n
@@ -380,7 +388,7 @@ __attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, Forc
   side.density = row.density;
   side.area = row.volume;
   side.inv_shepard = row.inv_rho;
-  side.index = i;
+  side.dp0 = row.dp0;
   side.failed = row.failed;
   side.zero_r = row.zero_r;
 }
@@ -503,6 +511,8 @@ void PairSPHImpact::compute(int eflag, int vflag)
       for (int k = 0; k < 6; k++) row.A[k] = compressive[k];
     }
     row.zero_r = isZeroTensor(row.R);
+    row.near_plane = symmetric && near_symmetry_plane(i);
+    row.dp0 = stress_epsilon > 0.0 ? initial_spacing(i, row.m) : 0.0;
     row.density = s[Column::RHO];
     if (rz) {
       // the gradient pass's fields, refilled by it: here the ring's cross-section and 1/S
@@ -524,7 +534,8 @@ void PairSPHImpact::compute(int eflag, int vflag)
     double si[Column::L];
     for (int k = Column::DE_PAIR; k < Column::L; k++) si[k] = state[i][k];
 
-    if (symmetric) {
+    const bool i_near_plane = rows[i].near_plane;
+    if (i_near_plane) {
       // i and its own image(s): only i's side counts (the image's is its mirror)
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
       for (int k = 0; k < nimages; k++) {
@@ -564,7 +575,8 @@ void PairSPHImpact::compute(int eflag, int vflag)
           sj[Column::XSPH + k] += t.xsph_b[k];
         }
       if (evflag) ev_tally_xyz(i, j, nlocal, 1, 0.0, 0.0, t.f[0], t.f[1], t.f[2], t.xij[0], t.xij[1], t.xij[2]);
-      if (!symmetric) continue;
+      // an image within the support needs both within the cutoff of a plane (SymmetryPlane::mayReach)
+      if (!(i_near_plane && rows[j].near_plane)) continue;
       // i with the image j' of j (to i), and by symmetry j with the image i' of i (the mirror of
       // what j' receives from i, to j)
       const int nimages = pair_images(side_i.x, side_j.x, rc_max, images);
@@ -730,6 +742,7 @@ void PairSPHImpact::compute_velocity_gradient()
     row.inv_rho = rz ? 1.0 : 1.0 / rho;
     row.failed = damage && damage->failed(i);
     row.has_no_tension = damage && state[i][Column::NO_TENSION] > 0.0;
+    row.near_plane = symmetric && near_symmetry_plane(i);
     // the Cauchy stress S - P I of a particle that may leave out a failed neighbour, for its
     // normal stress along each pair (the force pass refills A with sigma/rho^2)
     if (damage && row_wants_lvm(row)) {
@@ -786,7 +799,8 @@ void PairSPHImpact::compute_velocity_gradient()
       si[Column::ETA] += side_i.m * w0;
       si[Column::SHEPARD] += side_i.volume * w0;
     }
-    if (symmetric) {
+    const bool i_near_plane = rows[i].near_plane;
+    if (i_near_plane) {
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
       for (int k = 0; k < nimages; k++)
         if (gradient_term(side_i, mirror(side_i, images[k], xbuf, vbuf, sigma_buf), t)) {
@@ -818,7 +832,7 @@ void PairSPHImpact::compute_velocity_gradient()
         si[Column::SHEPARD] += side_j.volume * t.W;
         sj[Column::SHEPARD] += side_i.volume * t.W;
       }
-      if (!symmetric) continue;
+      if (!(i_near_plane && rows[j].near_plane)) continue;
       const int nimages = pair_images(side_i.x, side_j.x, rc_max, images);
       for (int k = 0; k < nimages; k++) {
         if (!gradient_term(side_i, mirror(side_j, images[k], xbuf, vbuf, sigma_buf), t)) continue;

@@ -104,9 +104,11 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   }
 
   // initial particle spacing (m/rho0)^(1/3) of atom i of mass m, for the artificial stress;
-  // per type when masses are per type
+  // per type when masses are per type (once per atom and pass, in its row)
   std::vector<double> type_initial_spacing;
   inline double initial_spacing(int i, double m) const;
+  // is atom i within the cutoff of a symmetry plane?
+  inline bool near_symmetry_plane(int i) const;
 
   // A compact copy of what the pair loops read of each atom (owned and ghost), one 192-byte row
   // (three cache lines) per atom, filled at the start of each pass from the atom and fix arrays;
@@ -118,15 +120,17 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     double v[3];                    // gradient pass: half-step velocity; force pass: predicted
     double m, h;
     double volume, inv_rho;         // gradient pass: m / rho and 1 / rho (RZ: rho is eta = 2 pi r rho)
-    int failed;                     // fix sph/damage's flag
-    int has_no_tension;             // gradient pass: Column::NO_TENSION
+    bool failed;                    // fix sph/damage's flag
+    bool has_no_tension;            // gradient pass: Column::NO_TENSION
+    bool zero_r;                    // force pass: R is zero
+    bool near_plane;                // within the cutoff of a symmetry plane: its pairs may have
+                                    // mirror images within the support (none if either side is not)
     double A[6];                    // force pass: sigma/rho^2 = (S - P I)/rho^2 (Voigt; of a failed
                                     // particle its compressive part); gradient
                                     // pass, with failure: sigma = S - P I if row_wants_lvm
     double R[6];                    // force pass: artificial stress
     double rho, c;                  // force pass: density of the sums (RZ: eta), sound speed
-    int zero_r;                     // force pass: R is zero
-    int unused;                     // padding
+    double dp0;                     // force pass, with artificial stress: the initial spacing
     double density;                 // force pass, RZ: rho (the sums' density rho is eta)
   };
   static_assert(sizeof(PairRow) == 192, "PairRow: three cache lines");
@@ -146,7 +150,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     double m, rho, c, h;
     double density;                 // RZ: rho (rho is eta)
     double area, inv_shepard;       // RZ: the ring's cross-section, 1 / its partition of unity S
-    int index;                      // the atom (its initial spacing, for the artificial stress)
+    double dp0;                     // the initial spacing, for the artificial stress
     bool failed, zero_r;
   };
   struct MirrorBuffer {

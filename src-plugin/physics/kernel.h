@@ -20,6 +20,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+
 namespace SPHImpact {
 
 enum class KernelType { CubicSpline, WendlandC2 };
@@ -92,31 +94,34 @@ struct Kernel {
   // W and dW/dr from q = r / h and 1/h: the same functions, for the pair loops, which compute 1/h_ij
   // once per pair (the forms above divide twice per call). They agree with W(r, h) and dWdr(r, h)
   // to rounding (the unit tests check 1e-14 relative).
+  // Both are branch-free (in the pair loops q < 1 of the cubic spline is a near-random branch):
+  // each piece is evaluated and the one of q selected, and the outer piece takes max(2 - q, 0) so
+  // that it vanishes at and beyond the support. The arithmetic of each piece is that of W and
+  // dWdr, so within the support the value is the same to the bit as a branch would give.
   inline double Wq(double q, double inv_h) const
   {
-    if (q >= support) return 0.0;
     const double sigma = normalisation() * inversePowerD(inv_h);
     switch (type) {
       case KernelType::WendlandC2: {
-        const double t = 1.0 - 0.5 * q;
+        const double t = std::max(1.0 - 0.5 * q, 0.0);
         return sigma * (t * t) * (t * t) * (2.0 * q + 1.0);
       }
       case KernelType::CubicSpline:
       default: {
-        if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-        const double t = 2.0 - q;
-        return sigma * 0.25 * t * t * t;
+        const double inner = sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        const double t = std::max(2.0 - q, 0.0);
+        const double outer = sigma * 0.25 * t * t * t;
+        return q < 1.0 ? inner : outer;
       }
     }
   }
   inline double dWdrq(double q, double inv_h) const
   {
-    if (q >= support) return 0.0;
     const double inv_h2 = inv_h * inv_h;
     const double inv_hd1 = dimension == 2 ? inv_h2 * inv_h : inv_h2 * inv_h2;    // 1/h^(d+1)
     switch (type) {
       case KernelType::WendlandC2: {
-        const double t = 1.0 - 0.5 * q;
+        const double t = std::max(1.0 - 0.5 * q, 0.0);
         // -5 sigma_d: -105/(16 pi) in 3D, -35/(4 pi) in 2D
         const double c = dimension == 2 ? -35.0 / (4.0 * pi) : -105.0 / (16.0 * pi);
         return c * inv_hd1 * q * t * t * t;
@@ -124,9 +129,10 @@ struct Kernel {
       case KernelType::CubicSpline:
       default: {
         const double sigma = normalisation() * inv_hd1;
-        if (q < 1.0) return sigma * (-3.0 * q + 2.25 * q * q);
-        const double t = 2.0 - q;
-        return sigma * (-0.75 * t * t);
+        const double inner = sigma * (-3.0 * q + 2.25 * q * q);
+        const double t = std::max(2.0 - q, 0.0);
+        const double outer = sigma * (-0.75 * t * t);
+        return q < 1.0 ? inner : outer;
       }
     }
   }

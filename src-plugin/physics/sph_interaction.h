@@ -61,20 +61,21 @@ struct ArtificialViscosity {
   double beta = 2.0;     // quadratic (von Neumann-Richtmyer) coefficient
   static constexpr double eta2 = 0.01;
 
-  // Pi_ij in units of specific stress (Pa m^3/kg). vx = v_ij . x_ij.
+  // Pi_ij in units of specific stress (Pa m^3/kg). vx = v_ij . x_ij. Branch-free (whether a pair
+  // approaches is a near-random branch in the pair loops): mu is zero for a receding pair, through
+  // min(vx, 0), and so is Pi.
   inline double Pi(double vx, double r2, double h, double c_mean, double rho_mean) const
   {
-    if (vx >= 0.0) return 0.0;
-    const double mu = h * vx / (r2 + eta2 * h * h);
+    const double mu = h * std::min(vx, 0.0) / (r2 + eta2 * h * h);
     return (-alpha * c_mean * mu + beta * mu * mu) / rho_mean;
   }
 };
 
 // Monaghan (1997) signal velocity of a pair, used for the time step: c_i + c_j - 3 w_ij, w_ij the
-// approach speed along the line of centres (only when approaching).
+// approach speed along the line of centres (only when approaching: min(vx, 0), branch-free).
 inline double signalVelocity(double c_i, double c_j, double vx, double r)
 {
-  const double w = (vx < 0.0 && r > 0.0) ? vx / r : 0.0;
+  const double w = r > 0.0 ? std::min(vx, 0.0) / r : 0.0;
   return c_i + c_j - 3.0 * w;
 }
 
@@ -93,18 +94,31 @@ inline Eigen::Matrix3d artificialStressOver(const Eigen::Matrix3d &sigma, double
   if (sigma.isZero(0.0) || (c(0, 0) > 0.0 && c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0) > 0.0 &&
                             c.determinant() > 0.0))
     return Eigen::Matrix3d::Zero();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(sigma);
-  Eigen::Vector3d r = Eigen::Vector3d::Zero();
-  bool any = false;
-  for (int a = 0; a < 3; ++a) {
-    if (principal.eigenvalues()(a) > 0.0) {
-      r(a) = -epsilon * principal.eigenvalues()(a) / rho_product;
-      any = true;
-    }
+  // The tensile part sum_a max(lambda_a, 0) P_a from the eigenvalues only, with the spectral
+  // projector P_k of the eigenvalue of the sign that occurs once, by Sylvester's formula
+  //   P_k = (sigma - lambda_i I)(sigma - lambda_j I) / ((lambda_k - lambda_i)(lambda_k - lambda_j)):
+  // one tensile principal stress: lambda_k P_k; two: sigma - lambda_k P_k with the compressive one.
+  // The eigenvalues come from the closed-form 3x3 solver (Eigen's computeDirect), about 4x cheaper
+  // than the iterative QL decomposition with its eigenvectors; unlike the closed-form eigenvectors
+  // (errors of 1e-8 |sigma| where two principal stresses coincide), the projector of the isolated
+  // eigenvalue stays accurate to round-off: its denominators are at least its own |lambda_k| apart,
+  // and an error in the two coinciding eigenvalues enters it only to second order.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal;
+  principal.computeDirect(sigma, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d &lambda = principal.eigenvalues();    // ascending
+  const int tensile = (lambda(0) > 0.0) + (lambda(1) > 0.0) + (lambda(2) > 0.0);
+  if (tensile == 0) return Eigen::Matrix3d::Zero();
+  const double scale = -epsilon / rho_product;
+  if (tensile == 3) return scale * sigma;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  if (tensile == 1) {
+    const Eigen::Matrix3d P = (sigma - lambda(0) * I) * (sigma - lambda(1) * I) /
+        ((lambda(2) - lambda(0)) * (lambda(2) - lambda(1)));
+    return (scale * lambda(2)) * P;
   }
-  if (!any) return Eigen::Matrix3d::Zero();
-  const Eigen::Matrix3d &Q = principal.eigenvectors();
-  return Q * r.asDiagonal() * Q.transpose();
+  const Eigen::Matrix3d P = (sigma - lambda(1) * I) * (sigma - lambda(2) * I) /
+      ((lambda(0) - lambda(1)) * (lambda(0) - lambda(2)));
+  return scale * (sigma - lambda(0) * P);
 }
 // R of a 3D particle of density rho: R^aa = -epsilon sigma^aa / rho^2
 inline Eigen::Matrix3d artificialStress(const Eigen::Matrix3d &sigma, double rho, double epsilon)

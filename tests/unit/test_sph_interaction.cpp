@@ -102,6 +102,35 @@ TEST(ArtificialStress, ShortcutAgreesWithEigenDecompositionOnRandomStresses)
   EXPECT_GT(tension, 100);
 }
 
+TEST(ArtificialStress, ClosedFormSolverMatchesConstructedPrincipalFramesNearDegeneracy)
+{
+  // R from stresses built as Q diag(lambda) Q^T with random rotations Q and principal stresses of
+  // which two nearly or exactly coincide (uniaxial tension, or equal biaxial tension, as in spall
+  // and in a bulging plate), against R = Q diag(-eps max(lambda, 0) / rho^2) Q^T of the
+  // construction: the closed-form eigenvectors are the least accurate there
+  std::srand(2024);
+  const double rho = 2700.0, eps = 0.3;
+  const double gaps[] = {0.0, 1e-14, 1e-10, 1e-6, 1e-2};
+  double worst = 0.0;
+  for (double gap : gaps)
+    for (int n = 0; n < 200; ++n) {
+      const Eigen::Quaterniond rotation = Eigen::Quaterniond(Eigen::Vector4d::Random()).normalized();
+      const Eigen::Matrix3d Q = rotation.toRotationMatrix();
+      const double a = 1.0e9 * (0.05 + std::rand() / (double) RAND_MAX);
+      const double b = -1.0e9 * (0.05 + std::rand() / (double) RAND_MAX);
+      // (a, b, b (1 + gap)): one tensile and two near-equal compressive; (a, a (1 + gap), b)
+      const Eigen::Vector3d lambda = (n % 2) ? Eigen::Vector3d(a, b, b * (1.0 + gap))
+                                             : Eigen::Vector3d(a, a * (1.0 + gap), b);
+      const Eigen::Matrix3d sigma = Q * lambda.asDiagonal() * Q.transpose();
+      const Eigen::Vector3d r = (-eps / (rho * rho)) * lambda.cwiseMax(0.0);
+      const Eigen::Matrix3d expected = Q * r.asDiagonal() * Q.transpose();
+      const Eigen::Matrix3d R = artificialStress(sigma, rho, eps);
+      worst = std::max(worst, (R - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
+    }
+  // of the order of round-off times the stress's condition (|lambda| spread 20x)
+  EXPECT_LT(worst, 1e-12);
+}
+
 // --- no tension across a failed pair (issue 11) ---------------------------------------------
 
 // a random symmetric stress about a mean of -0.5 GPa (entries up to 1 GPa): about half of them
