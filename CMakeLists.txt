@@ -23,6 +23,19 @@ add_compile_options(-Wall -Wextra)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree src/ folder the plugin is compiled against")
 set(LAMMPS_EXECUTABLE "" CACHE FILEPATH "lmp executable of that LAMMPS (used by bin/sph-lmp and the tests)")
 option(SPH_IMPACT_TESTS "Build and register the tests" ON)
+# The instruction set of the build machine (AVX2, FMA, ...): faster pair loops (measured in
+# doc/benchmarks.md), but the plugin then runs only on CPUs that have them (a cluster's login node
+# may differ from its compute nodes), and fused multiply-adds change results at round-off. The
+# test suite runs with the default.
+option(SPH_IMPACT_NATIVE "Compile for the instruction set of this machine (-march=native)" OFF)
+if(SPH_IMPACT_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SPH_IMPACT_HAS_MARCH_NATIVE)
+  if(NOT SPH_IMPACT_HAS_MARCH_NATIVE)
+    message(FATAL_ERROR "SPH_IMPACT_NATIVE=ON: the compiler ${CMAKE_CXX_COMPILER} does not accept -march=native")
+  endif()
+  add_compile_options(-march=native)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
