@@ -102,23 +102,27 @@ inline Eigen::Matrix3d artificialStressOver(const Eigen::Matrix3d &sigma, double
   // than the iterative QL decomposition with its eigenvectors; unlike the closed-form eigenvectors
   // (errors of 1e-8 |sigma| where two principal stresses coincide), the projector of the isolated
   // eigenvalue stays accurate to round-off: its denominators are at least its own |lambda_k| apart,
-  // and an error in the two coinciding eigenvalues enters it only to second order.
+  // and an error in the two coinciding eigenvalues enters it only to second order. The projector
+  // is formed from sigma / max |sigma_ab|: its products of two stresses would underflow for the
+  // stresses of order 1e-160 Pa that round-off leaves ahead of the waves (0/0 in the projector).
+  const double size = sigma.cwiseAbs().maxCoeff();
+  const Eigen::Matrix3d unit = sigma / size;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal;
-  principal.computeDirect(sigma, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d &lambda = principal.eigenvalues();    // ascending
+  principal.computeDirect(unit, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d &lambda = principal.eigenvalues();    // ascending, of sigma / size
   const int tensile = (lambda(0) > 0.0) + (lambda(1) > 0.0) + (lambda(2) > 0.0);
   if (tensile == 0) return Eigen::Matrix3d::Zero();
   const double scale = -epsilon / rho_product;
   if (tensile == 3) return scale * sigma;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   if (tensile == 1) {
-    const Eigen::Matrix3d P = (sigma - lambda(0) * I) * (sigma - lambda(1) * I) /
+    const Eigen::Matrix3d P = (unit - lambda(0) * I) * (unit - lambda(1) * I) /
         ((lambda(2) - lambda(0)) * (lambda(2) - lambda(1)));
-    return (scale * lambda(2)) * P;
+    return (scale * size * lambda(2)) * P;
   }
-  const Eigen::Matrix3d P = (sigma - lambda(1) * I) * (sigma - lambda(2) * I) /
+  const Eigen::Matrix3d P = (unit - lambda(1) * I) * (unit - lambda(2) * I) /
       ((lambda(0) - lambda(1)) * (lambda(0) - lambda(2)));
-  return scale * (sigma - lambda(0) * P);
+  return scale * (sigma - (size * lambda(0)) * P);
 }
 // R of a 3D particle of density rho: R^aa = -epsilon sigma^aa / rho^2
 inline Eigen::Matrix3d artificialStress(const Eigen::Matrix3d &sigma, double rho, double epsilon)

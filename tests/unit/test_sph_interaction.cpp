@@ -131,6 +131,30 @@ TEST(ArtificialStress, ClosedFormSolverMatchesConstructedPrincipalFramesNearDege
   EXPECT_LT(worst, 1e-12);
 }
 
+TEST(ArtificialStress, FiniteAndExactForTinyAndHugeStresses)
+{
+  // the stresses that round-off leaves ahead of the waves (measured: 1e-160 to 1e-164 Pa in the
+  // axisymmetric impact deck, with a hoop component): products of two of them underflow. R scales
+  // with sigma, so R(s sigma) = s R(sigma) for every scale s.
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  Eigen::Matrix3d Q;
+  Q << c, -s, 0, s, c, 0, 0, 0, 1;
+  // an r-z block with a tensile and a compressive principal stress and a tensile hoop stress,
+  // within 1 % of the r-z tensile one (as in the deck's case)
+  const Eigen::Vector3d lambda(1.0, -2.0, 1.01);
+  const Eigen::Matrix3d unit = Q * lambda.asDiagonal() * Q.transpose();
+  const double rho = 2700.0, eps = 0.3;
+  const Eigen::Matrix3d reference = artificialStress(unit, rho, eps);
+  const Eigen::Vector3d r = (-eps / (rho * rho)) * lambda.cwiseMax(0.0);
+  EXPECT_LT((reference - Q * r.asDiagonal() * Q.transpose()).cwiseAbs().maxCoeff(), 1e-15 * eps / (rho * rho));
+  for (double scale : {1e-300, 1e-163, 1e-160, 1e-20, 1e9, 1e150, 1e300}) {
+    const Eigen::Matrix3d R = artificialStress(scale * unit, rho, eps);
+    ASSERT_TRUE(R.allFinite()) << "scale " << scale;
+    EXPECT_LT((R / scale - reference).cwiseAbs().maxCoeff(), 1e-14 * reference.cwiseAbs().maxCoeff())
+        << "scale " << scale;
+  }
+}
+
 // --- no tension across a failed pair (issue 11) ---------------------------------------------
 
 // a random symmetric stress about a mean of -0.5 GPa (entries up to 1 GPa): about half of them
