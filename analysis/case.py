@@ -292,6 +292,7 @@ class Case:
     axisymmetric: bool = False
     record: dict | None = None          # the folder's run record (run.json), None without one
     notes: list[str] = field(default_factory=list)     # where the case's settings came from
+    projectile_mass: float = math.nan   # kg, the type-2 particles of the first frame (full model)
 
     @property
     def label(self) -> str:
@@ -583,6 +584,12 @@ def load_case(path: str | Path | None = None, *, dump: str | Path | None = None,
             density_table[t] = mass_table[t] / dx ** 3
             sources[f"density {t}"] = f"mass {t} / dx^3"
     speed = float(-first["vz"][ball].mean()) if ball.any() else math.nan
+    # the projectile's mass in the model: its rings' own masses (RZ) or its particles' (3D, the
+    # full model of a symmetric one: the first frame is mirrored)
+    if rz:
+        projectile_mass = float(np.sum(first[RZ_MASS_COLUMN][ball]))
+    else:
+        projectile_mass = float(ball.sum()) * mass_table[2] if 2 in mass_table else math.nan
     geometry = Geometry(float(dx), float(z_front), float(z_rear), (float(axis[0]), float(axis[1])),
                         r_edge, mass_table, sources, density_table)
     warnings = _frame_warnings(dump, first.timestep, frame)
@@ -596,7 +603,7 @@ def load_case(path: str | Path | None = None, *, dump: str | Path | None = None,
         name = (Path(path).name if path is not None and Path(path).is_dir()
                 else dump.parent.name if dump.parent.name else dump.stem)
     return Case(name, dump, log, first.timestep, frame, geometry, class_column, fragment_column, info, speed,
-                warnings, damage_column, rz, record, notes)
+                warnings, damage_column, rz, record, notes, projectile_mass)
 
 
 

@@ -4,6 +4,7 @@
     ejecta   front / rear ejecta mass from the dump, cross-checked with the log's compute output
     witness  ejecta landing on witness plates, fragments, scars, the largest scar per plate
     cloud    debris-cloud velocities and a side view coloured by speed
+    iso11227 the outputs of ISO 11227: ejecta over projectile mass, fragment size distribution
     all      all of the above for one case
     matrix   all of the above for every case folder of a glob: table and trend plots
     readout  are the answers converged in simulated time (over the last frames of the dump)?
@@ -199,6 +200,15 @@ def build_parser() -> argparse.ArgumentParser:
                        "coloured by speed.")
     _common(p)
     _cloud_options(p)
+    p = sub.add_parser("iso11227", help="ISO 11227 outputs: ejecta over projectile mass, "
+                       "fragment size distribution",
+                       description="Front and rear ejecta mass over the projectile's mass, and in "
+                       "3D the cumulative size distribution N(>= L) of the ejecta fragments "
+                       "(<name>_size_distribution.csv) with its fitted power-law slope beside "
+                       "the NASA breakup model's -1.71 (analysis/iso11227.py).")
+    _common(p)
+    p.add_argument("--min-particles", type=int, default=8,
+                   help="fragments of at least this many particles enter the slope (8)")
     p = sub.add_parser("all", help="every measure of one case",
                        description="Crater, ejecta, witness plates and cloud of one case; plots, "
                        "fragment tables, <name>_summary.md.")
@@ -472,6 +482,20 @@ def _ejecta(args) -> dict:
     return summary
 
 
+def _iso11227(args) -> dict:
+    from analysis.iso11227 import distribution_rows, iso11227
+    from analysis.pipeline import add_reasons, write_rows_csv
+    if args.min_particles < 1:
+        raise UsageError(f"--min-particles {args.min_particles}: expected an integer >= 1")
+    case = _load(args)
+    result = iso11227(case, args.min_particles)
+    summary = add_reasons({"case": case.name, **result.summary()})
+    if result.distributions:
+        summary["size_distribution_csv"] = str(write_rows_csv(
+            distribution_rows(result), Path(args.out) / f"{case.name}_size_distribution.csv"))
+    return summary
+
+
 def _witness(args) -> dict:
     from analysis.pipeline import add_reasons
     from analysis.witness import (SIDES, plot_scar_map, refused_summary, witness_plate,
@@ -588,7 +612,7 @@ def _uncertainty(args) -> int:
 
 
 COMMANDS = {"crater": _crater, "ejecta": _ejecta, "witness": _witness, "cloud": _cloud,
-            "all": _all, "readout": _readout}
+            "iso11227": _iso11227, "all": _all, "readout": _readout}
 
 
 def main(argv=None) -> int:

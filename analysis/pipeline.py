@@ -5,7 +5,9 @@ The summary ends with `run_record`, the case folder's run record (run.json: ever
 run; null for a folder without one).
 
 Output files in `out` (when given), named after the case: <name>_crater.png, <name>_scars.png,
-<name>_front_fragments.csv, <name>_rear_fragments.csv, <name>_cloud.png.
+<name>_front_fragments.csv, <name>_rear_fragments.csv, <name>_cloud.png and, in 3D,
+<name>_size_distribution.csv (the ejecta fragments' cumulative size distribution of ISO 11227,
+analysis.iso11227).
 
 The axisymmetric model has no witness plates nor fragment counts: those answers are NotMeasured
 (null in JSON, "needs 3D (axisymmetric model)" in tables), `needs_3d` maps each of them to the
@@ -21,6 +23,7 @@ from analysis.case import AnalysisError, Case, symmetry_of
 from analysis.cloud import debris_cloud, plot_cloud
 from analysis.crater import measure_crater, plot_crater, ridge_warning
 from analysis.ejecta import cross_check, ejecta_masses
+from analysis.iso11227 import distribution_rows, iso11227
 from analysis.table import NotMeasured
 from analysis.witness import (SIDES, plot_scar_map, refused_summary, witness_plate,
                               write_fragments_csv)
@@ -101,6 +104,8 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
             summary.update(refused_summary(side))
     cloud = debris_cloud(case, **options.cloud)
     summary.update(cloud.summary())
+    iso = iso11227(case)
+    summary.update(iso.summary())
     add_reasons(summary)
     # the case's settings, so that whoever reads the answers knows what case they are of
     # (null for a folder older than the run record)
@@ -114,7 +119,20 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
             plot_cloud(case, out / f"{case.name}_cloud.png", result=cloud, **options.cloud_plot)
         for plate in plates:
             write_fragments_csv(plate, out / f"{case.name}_{plate.side}_fragments.csv")
+        if iso.distributions:
+            write_rows_csv(distribution_rows(iso), out / f"{case.name}_size_distribution.csv")
     return summary
+
+
+def write_rows_csv(rows: list[dict[str, object]], path: Path) -> Path:
+    """Rows of equal keys as a CSV file (a header line; none but the header without rows)."""
+    import csv
+    keys = ["side", "size_mm", "particles", "cumulative_count"]
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=keys)
+        writer.writeheader()
+        writer.writerows(rows)
+    return path
 
 
 def add_reasons(summary: dict) -> dict:

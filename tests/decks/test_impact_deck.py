@@ -453,3 +453,24 @@ def test_matrix_runner_extends_a_case_until_converged_or_the_cap(tmp_path):
     assert len(json.loads((folder / "run_matrix.json").read_text())["readouts"]) == len(judged)
     rc, text = runner(*args, "--growth", "1")
     assert rc != 0 and "--growth 1: expected a factor > 1" in text
+
+
+def test_iso11227_preset_takes_the_standard_target_and_refuses_other_cases(tmp_path):
+    """-var test iso11227: the plate of ISO 11227's reference test (50 mm side unless given, here
+    in the axisymmetric model, a disc of radius 25 mm: 100 rings of 0.25 mm) and a clear error for
+    a case outside the test's conditions, each naming the value."""
+    base = dict(TINY, dx=0.25, symmetry="axisymmetric", check="yes", test="iso11227")
+    del base["side"]
+    output = lmp(tmp_path / "iso", base)
+    assert re.search(r"plate 100 x 1 x 4 sites", output), output[-2000:]
+    output = lmp(tmp_path / "wide", dict(base, side=60))
+    assert re.search(r"plate 120 x 1 x 4 sites", output), output[-2000:]
+    for variables, message in (
+            (dict(speed=3), "test iso11227 needs an impact speed of 5 km/s or more, not speed 3"),
+            (dict(diameter=2), "test iso11227 needs a sphere of diameter 1 +- 0.1 mm, not diameter 2"),
+            (dict(side=20), "test iso11227 needs a target of at least 50 x 50 mm, not side 20"),
+            (dict(edges="free"), "test iso11227 holds the target by its edges, not edges free"),
+            (dict(test="astm"), "test astm is not none or iso11227")):
+        rc, output = deck_error(tmp_path / "bad", dict(base, **variables))
+        assert rc != 0 or "ERROR" in output
+        assert message in output, output[-2000:]
