@@ -132,7 +132,12 @@ def iso11227(case: Case, min_particles: int = MIN_PARTICLES) -> Iso11227:
                       masses.rear / case.projectile_mass)
     if not case.axisymmetric:
         for side in CLASSES:
-            result.distributions[side] = size_distribution(case, side, min_particles)
+            if case.fragment_column is None:    # an older dump: masses, but no fragments
+                result.distributions[side] = SizeDistribution(
+                    side, np.zeros(0), np.zeros(0, dtype=np.int64), math.nan,
+                    reason="the dump has no fragment column (compute sph/ejecta's fragment_id)")
+            else:
+                result.distributions[side] = size_distribution(case, side, min_particles)
     return result
 
 

@@ -104,8 +104,12 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
             summary.update(refused_summary(side))
     cloud = debris_cloud(case, **options.cloud)
     summary.update(cloud.summary())
-    iso = iso11227(case)
-    summary.update(iso.summary())
+    try:
+        iso = iso11227(case)
+        summary.update(iso.summary())
+    except AnalysisError as err:     # no projectile in the first frame: no ratios, the rest stands
+        iso = None
+        summary["iso11227_note"] = str(err)
     add_reasons(summary)
     # the case's settings, so that whoever reads the answers knows what case they are of
     # (null for a folder older than the run record)
@@ -119,7 +123,7 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
             plot_cloud(case, out / f"{case.name}_cloud.png", result=cloud, **options.cloud_plot)
         for plate in plates:
             write_fragments_csv(plate, out / f"{case.name}_{plate.side}_fragments.csv")
-        if iso.distributions:
+        if iso is not None and iso.distributions:
             write_rows_csv(distribution_rows(iso), out / f"{case.name}_size_distribution.csv")
     return summary
 

@@ -109,3 +109,19 @@ def test_axisymmetric_model_gives_ratios_but_no_size_distribution(tmp_path):
     assert result.distributions == {}
     summary = result.summary()
     assert math.isnan(summary["front_size_slope"]) and "rings" in summary["front_size_slope"].reason
+
+
+def test_all_analyses_a_dump_without_fragment_column(tmp_path):
+    """An older dump without compute sph/ejecta's fragment_id: `all` gives the mass ratios and no
+    size slope, with the reason, instead of failing."""
+    from analysis.pipeline import Options, analyse
+    from synth_dumps import COLUMNS
+    frames = [(0, 0.0, first_frame(10, 4)), (STEP, 1e-6, join(particles(*lattice_plate(10, 4))))]
+    old = tmp_path / "old"
+    old.mkdir()
+    write_dump(old / "dump.sphere_plate", frames, columns=[c for c in COLUMNS if c != "c_ej[1]"])
+    write_log(old / "log.lammps", STEP, {}, surfaces=(-10 * DX, -7 * DX))
+    summary = analyse(load_case(old), Options(check=False, plots=False))
+    assert math.isnan(summary["front_size_slope"])
+    assert "no fragment column" in summary["front_size_slope_note"]
+    assert summary["front_ejecta_over_projectile"] == 0.0
