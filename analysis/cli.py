@@ -483,16 +483,16 @@ def _ejecta(args) -> dict:
 
 
 def _iso11227(args) -> dict:
-    from analysis.iso11227 import distribution_rows, iso11227
-    from analysis.pipeline import add_reasons, write_rows_csv
+    from analysis.iso11227 import iso11227, write_distribution_csv
+    from analysis.pipeline import add_reasons
     if args.min_particles < 1:
         raise UsageError(f"--min-particles {args.min_particles}: expected an integer >= 1")
     case = _load(args)
     result = iso11227(case, args.min_particles)
     summary = add_reasons({"case": case.name, **result.summary()})
     if result.distributions:
-        summary["size_distribution_csv"] = str(write_rows_csv(
-            distribution_rows(result), Path(args.out) / f"{case.name}_size_distribution.csv"))
+        summary["size_distribution_csv"] = str(write_distribution_csv(
+            result, Path(args.out) / f"{case.name}_size_distribution.csv"))
     return summary
 
 

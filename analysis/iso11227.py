@@ -29,8 +29,10 @@ The axisymmetric model's fragments are sets of rings: no size distribution (NotM
 """
 from __future__ import annotations
 
+import csv
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -107,10 +109,12 @@ def fit_slope(sizes: np.ndarray, particles: np.ndarray, min_particles: int = MIN
 
 
 def size_distribution(case: Case, side: str, min_particles: int = MIN_PARTICLES) -> SizeDistribution:
-    """The fragments of one class of ejecta (front or rear), their sizes and slope."""
+    """The fragments of one class of ejecta (front or rear), their sizes and slope; none, with the
+    reason, from an older dump without the fragment column."""
     if case.fragment_column is None:
-        raise AnalysisError(f"{case.dump}: no fragment column (compute sph/ejecta's fragment_id, "
-                            "c_ej[1]): the deck dumps it")
+        return SizeDistribution(side, np.zeros(0), np.zeros(0, dtype=np.int64), math.nan,
+                                reason="the dump has no fragment column (compute sph/ejecta's "
+                                       "fragment_id)")
     classes = case.classes
     ids = np.rint(case.frame[case.fragment_column]).astype(np.int64)[classes == CLASSES[side]]
     labels, particles = np.unique(ids, return_counts=True)
@@ -121,31 +125,30 @@ def size_distribution(case: Case, side: str, min_particles: int = MIN_PARTICLES)
     return SizeDistribution(side, sizes, particles, slope, fitted, distinct, reason)
 
 
-def iso11227(case: Case, min_particles: int = MIN_PARTICLES) -> Iso11227:
-    """The ISO 11227 outputs of a case: ejecta mass ratios and, in 3D, the size distributions."""
+def iso11227(case: Case, min_particles: int = MIN_PARTICLES, masses=None) -> Iso11227:
+    """The ISO 11227 outputs of a case: ejecta mass ratios and, in 3D, the size distributions.
+    `masses`: the case's analysis.ejecta.EjectaMasses when the caller has them already."""
     from analysis.ejecta import ejecta_masses
     if not (case.projectile_mass > 0.0):
         raise AnalysisError(f"{case.dump}: the first frame has no projectile (type 2) particles: "
                             "no ejecta over projectile mass")
-    masses = ejecta_masses(case)
+    masses = masses if masses is not None else ejecta_masses(case)
     result = Iso11227(case.projectile_mass, masses.front / case.projectile_mass,
                       masses.rear / case.projectile_mass)
     if not case.axisymmetric:
         for side in CLASSES:
-            if case.fragment_column is None:    # an older dump: masses, but no fragments
-                result.distributions[side] = SizeDistribution(
-                    side, np.zeros(0), np.zeros(0, dtype=np.int64), math.nan,
-                    reason="the dump has no fragment column (compute sph/ejecta's fragment_id)")
-            else:
-                result.distributions[side] = size_distribution(case, side, min_particles)
+            result.distributions[side] = size_distribution(case, side, min_particles)
     return result
 
 
-def distribution_rows(result: Iso11227) -> list[dict[str, object]]:
-    """The cumulative distributions as table rows (side, L in mm, particles, N(>= L))."""
-    rows = []
-    for side, d in result.distributions.items():
-        for L, n, N in zip(d.sizes, d.particles, d.cumulative):
-            rows.append({"side": side, "size_mm": float(L) * 1e3, "particles": int(n),
-                         "cumulative_count": int(N)})
-    return rows
+def write_distribution_csv(result: Iso11227, path: str | Path) -> Path:
+    """One row per fragment and side: side, L in mm, particles, N(>= L) (as
+    analysis.witness.write_fragments_csv writes the witness-plate fragments)."""
+    path = Path(path)
+    with path.open("w", newline="") as stream:
+        out = csv.writer(stream)
+        out.writerow(["side", "size_mm", "particles", "cumulative_count"])
+        for side, d in result.distributions.items():
+            for L, n, N in zip(d.sizes, d.particles, d.cumulative):
+                out.writerow([side, float(L) * 1e3, int(n), int(N)])
+    return path

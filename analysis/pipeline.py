@@ -23,7 +23,7 @@ from analysis.case import AnalysisError, Case, symmetry_of
 from analysis.cloud import debris_cloud, plot_cloud
 from analysis.crater import measure_crater, plot_crater, ridge_warning
 from analysis.ejecta import cross_check, ejecta_masses
-from analysis.iso11227 import distribution_rows, iso11227
+from analysis.iso11227 import iso11227, write_distribution_csv
 from analysis.table import NotMeasured
 from analysis.witness import (SIDES, plot_scar_map, refused_summary, witness_plate,
                               write_fragments_csv)
@@ -105,7 +105,7 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
     cloud = debris_cloud(case, **options.cloud)
     summary.update(cloud.summary())
     try:
-        iso = iso11227(case)
+        iso = iso11227(case, masses=masses)
         summary.update(iso.summary())
     except AnalysisError as err:     # no projectile in the first frame: no ratios, the rest stands
         iso = None
@@ -124,19 +124,8 @@ def analyse(case: Case, options: Options | None = None, out: str | Path | None =
         for plate in plates:
             write_fragments_csv(plate, out / f"{case.name}_{plate.side}_fragments.csv")
         if iso is not None and iso.distributions:
-            write_rows_csv(distribution_rows(iso), out / f"{case.name}_size_distribution.csv")
+            write_distribution_csv(iso, out / f"{case.name}_size_distribution.csv")
     return summary
-
-
-def write_rows_csv(rows: list[dict[str, object]], path: Path) -> Path:
-    """Rows of equal keys as a CSV file (a header line; none but the header without rows)."""
-    import csv
-    keys = ["side", "size_mm", "particles", "cumulative_count"]
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=keys)
-        writer.writeheader()
-        writer.writerows(rows)
-    return path
 
 
 def add_reasons(summary: dict) -> dict:
