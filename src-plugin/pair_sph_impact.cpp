@@ -69,7 +69,7 @@ PairSPHImpact::~PairSPHImpact()
   memory->destroy(candidate_first);
   memory->destroy(candidate_j);
   memory->destroy(h_listed);
-  memory->sfree(rows);
+  memory->sfree(row_buffer);
 }
 
 // rows for nall atoms (at least atom->nmax: grown with the atom arrays, not every step); their
@@ -78,8 +78,8 @@ void PairSPHImpact::grow_rows(int nall)
 {
   if (nall <= max_rows) return;
   max_rows = std::max(nall, atom->nmax);
-  memory->sfree(rows);
-  rows = static_cast<PairRow *>(memory->smalloc(sizeof(PairRow) * max_rows, "pair:rows"));
+  memory->sfree(row_buffer);
+  row_buffer = memory->smalloc(ROW_BYTES * max_rows, "pair:rows");
 }
 
 void PairSPHImpact::allocate()
@@ -376,8 +376,8 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
 // the side of atom i in the force pass, from its row
 __attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, ForceSide &side)
 {
-  PairRow &row = rows[i];
-  side.x = atom->x[i];
+  const ForceRow &row = force_rows()[i];
+  side.x = row.x;
   side.v = row.v;
   side.A = row.A;
   side.R = row.R;
@@ -386,8 +386,8 @@ __attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, Forc
   side.c = row.c;
   side.h = row.h;
   side.density = row.density;
-  side.area = row.volume;
-  side.inv_shepard = row.inv_rho;
+  side.area = row.area;
+  side.inv_shepard = row.inv_shepard;
   side.dp0 = row.dp0;
   side.failed = row.failed;
   side.zero_r = row.zero_r;
@@ -488,10 +488,13 @@ void PairSPHImpact::compute(int eflag, int vflag)
   // the pair terms' density is eta, the kernel-summed ring density of the gradient pass:
   // physics/axisymmetric.h)
   const bool rz = fix->rz();
+  double **x = atom->x;
   grow_rows(nall);
+  ForceRow *rows = force_rows();
   for (int i = 0; i < nall; i++) {
     const double *s = state[i];
-    PairRow &row = rows[i];
+    ForceRow &row = rows[i];
+    for (int a = 0; a < 3; a++) row.x[a] = x[i][a];
     const double rho_sph = rz ? s[Column::ETA] : s[Column::RHO];
     const double inv_rho2 = 1.0 / (s[Column::RHO] * rho_sph);
     for (int k = 0; k < 6; k++) row.A[k] = s[Column::S + k] * inv_rho2;
@@ -516,11 +519,10 @@ void PairSPHImpact::compute(int eflag, int vflag)
     row.density = s[Column::RHO];
     if (rz) {
       // the gradient pass's fields, refilled by it: here the ring's cross-section and 1/S
-      row.volume = Axisymmetric::ringArea(row.m, fix->hoop_radius(i), s[Column::RHO]);
-      row.inv_rho = 1.0 / s[Column::SHEPARD];
+      row.area = Axisymmetric::ringArea(row.m, fix->hoop_radius(i), s[Column::RHO]);
+      row.inv_shepard = 1.0 / s[Column::SHEPARD];
     }
   }
-  double **x = atom->x;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -553,7 +555,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       // beyond the support: skip before gathering j's state (force_term tests it exactly)
-      if (!may_be_in_support(side_i.x, x[j], hi, rows[j].h, 1.0)) continue;
+      if (!may_be_in_support(side_i.x, rows[j].x, hi, rows[j].h, 1.0)) continue;
       ForceSide side_j;
       force_side(j, side_j);
       // a pair beyond the support has no image within it either (i and j are on the same side)
@@ -731,8 +733,10 @@ void PairSPHImpact::compute_velocity_gradient()
   // LV and M are the rings' cross-sections m / (2 pi r rho) (physics/axisymmetric.h)
   const bool rz = fix->rz();
   grow_rows(nall);
+  GradientRow *rows = gradient_rows();
   for (int i = 0; i < nall; i++) {
-    PairRow &row = rows[i];
+    GradientRow &row = rows[i];
+    for (int a = 0; a < 3; a++) row.x[a] = x[i][a];
     for (int a = 0; a < 3; a++) row.v[a] = v[i][a];
     row.m = rmass ? rmass[i] : mass[type[i]];
     const double rho = rz ? Axisymmetric::ringDensity(fix->hoop_radius(i), state[i][Column::RHO])
@@ -743,18 +747,19 @@ void PairSPHImpact::compute_velocity_gradient()
     row.failed = damage && damage->failed(i);
     row.has_no_tension = damage && state[i][Column::NO_TENSION] > 0.0;
     row.near_plane = symmetric && near_symmetry_plane(i);
+    row.sums_lvm = correction || (damage && row_wants_lvm(row));
     // the Cauchy stress S - P I of a particle that may leave out a failed neighbour, for its
-    // normal stress along each pair (the force pass refills A with sigma/rho^2)
+    // normal stress along each pair
     if (damage && row_wants_lvm(row)) {
-      for (int k = 0; k < 6; k++) row.A[k] = state[i][Column::S + k];
-      for (int k = 0; k < 3; k++) row.A[k] -= state[i][Column::PRESSURE];
+      for (int k = 0; k < 6; k++) row.sigma[k] = state[i][Column::S + k];
+      for (int k = 0; k < 3; k++) row.sigma[k] -= state[i][Column::PRESSURE];
     }
   }
 
   auto side = [&](int i) {
-    const PairRow &row = rows[i];
+    const GradientRow &row = rows[i];
     GradientSide s;
-    s.x = x[i];
+    s.x = row.x;
     s.v = row.v;
     s.m = row.m;
     s.inv_rho = row.inv_rho;
@@ -762,8 +767,8 @@ void PairSPHImpact::compute_velocity_gradient()
     s.volume = row.volume;
     s.failed = row.failed;
     s.has_no_tension = row.has_no_tension;
-    s.wants_lvm = correction || (damage && row_wants_lvm(row));
-    s.sigma = (damage && row_wants_lvm(row)) ? row.A : nullptr;
+    s.wants_lvm = row.sums_lvm;
+    s.sigma = (damage && row_wants_lvm(row)) ? row.sigma : nullptr;
     return s;
   };
   auto mirror = [](const GradientSide &s, const Reflection &r, double *xbuf, double *vbuf,
@@ -820,7 +825,7 @@ void PairSPHImpact::compute_velocity_gradient()
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double *sj = state[j];
-      if (!may_be_in_support(side_i.x, x[j], side_i.h, rows[j].h, candidate_factor)) continue;
+      if (!may_be_in_support(side_i.x, rows[j].x, side_i.h, rows[j].h, candidate_factor)) continue;
       candidate_j[ncandidates++] = j;
       const GradientSide side_j = side(j);
       if (!gradient_term(side_i, side_j, t)) continue;
@@ -887,7 +892,7 @@ double PairSPHImpact::memory_usage()
 {
   return (double) max_first * sizeof(int) + (double) max_candidates * sizeof(int) +
       (double) max_h_listed * sizeof(double) +
-      (double) max_rows * sizeof(PairRow);
+      (double) max_rows * ROW_BYTES;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -903,7 +908,7 @@ inline bool PairSPHImpact::reverse_lvm_by_row() const
 // receiver reads what was sent)
 inline int PairSPHImpact::reverse_columns(int i, bool lvm_by_row) const
 {
-  if (!lvm_by_row || row_wants_lvm(rows[i])) return reverse_count;
+  if (!lvm_by_row || row_wants_lvm(gradient_rows()[i])) return reverse_count;
   return Column::LV - Column::L;
 }
 

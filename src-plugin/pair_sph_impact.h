@@ -110,33 +110,50 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // is atom i within the cutoff of a symmetry plane?
   inline bool near_symmetry_plane(int i) const;
 
-  // A compact copy of what the pair loops read of each atom (owned and ghost), one 192-byte row
-  // (three cache lines) per atom, filled at the start of each pass from the atom and fix arrays;
-  // the neighbour loops then read it instead of the 55-column state rows. Its first cache line
-  // is all the gradient pass reads besides the position (and, with failure, the stress A of the
-  // particles that may leave out a failed neighbour). The force pass's sigma/rho^2 is computed
-  // once per atom, not per pair.
-  struct alignas(64) PairRow {
-    double v[3];                    // gradient pass: half-step velocity; force pass: predicted
-    double m, h;
-    double volume, inv_rho;         // gradient pass: m / rho and 1 / rho (RZ: rho is eta = 2 pi r rho)
+  // Compact copies of what each pass's neighbour loops read of each atom (owned and ghost), one
+  // row per atom, filled at the start of the pass from the atom and fix arrays; the loops then
+  // read them instead of atom->x and the 62-column state rows. A row begins with the position and
+  // h (the support test, which every listed neighbour gets: one 32-byte piece, never split across
+  // cache lines), then what a pair within the support reads, and last what few pairs read. The
+  // force pass's sigma/rho^2 is computed once per atom, not per pair. Both passes' rows live in
+  // one buffer: each pass refills it with its own rows.
+  struct alignas(32) GradientRow {
+    double x[3], h;
+    double v[3];                    // half-step velocity
+    double m;
+    double volume, inv_rho;         // m / rho and 1 / rho (RZ: rho is eta = 2 pi r rho, inv_rho 1)
     bool failed;                    // fix sph/damage's flag
-    bool has_no_tension;            // gradient pass: Column::NO_TENSION
-    bool zero_r;                    // force pass: R is zero
+    bool has_no_tension;            // Column::NO_TENSION
     bool near_plane;                // within the cutoff of a symmetry plane: its pairs may have
                                     // mirror images within the support (none if either side is not)
-    double A[6];                    // force pass: sigma/rho^2 = (S - P I)/rho^2 (Voigt; of a failed
-                                    // particle its compressive part); gradient
-                                    // pass, with failure: sigma = S - P I if row_wants_lvm
-    double R[6];                    // force pass: artificial stress
-    double rho, c;                  // force pass: density of the sums (RZ: eta), sound speed
-    double dp0;                     // force pass, with artificial stress: the initial spacing
-    double density;                 // force pass, RZ: rho (the sums' density rho is eta)
+    bool sums_lvm;                  // sums LV and M (GradientSide::wants_lvm)
+    double sigma[6];                // with failure: sigma = S - P I if row_wants_lvm (the normal
+                                    // stress along a pair with a failed neighbour)
   };
-  static_assert(sizeof(PairRow) == 192, "PairRow: three cache lines");
-  PairRow *rows = nullptr;
+  static_assert(sizeof(GradientRow) == 160, "GradientRow: 160 bytes");
+  struct alignas(32) ForceRow {
+    double x[3], h;
+    double v[3];                    // predicted velocity
+    double m;
+    double A[6];                    // sigma/rho^2 = (S - P I)/rho^2 (Voigt; of a failed particle
+                                    // its compressive part)
+    double rho, c;                  // density of the sums (RZ: eta), sound speed
+    bool failed;                    // fix sph/damage's flag
+    bool zero_r;                    // R is zero
+    bool near_plane;                // as GradientRow::near_plane
+    double dp0;                     // with artificial stress: the initial spacing
+    double density;                 // RZ: rho (the sums' density rho is eta)
+    double area, inv_shepard;       // RZ: the ring's cross-section, 1 / its partition of unity
+    double R[6];                    // artificial stress (read only where a side has tension)
+  };
+  static_assert(sizeof(ForceRow) == 224, "ForceRow: 224 bytes");
+  static constexpr size_t ROW_BYTES = sizeof(ForceRow) > sizeof(GradientRow) ? sizeof(ForceRow)
+                                                                              : sizeof(GradientRow);
+  void *row_buffer = nullptr;       // max_rows rows of either pass
+  GradientRow *gradient_rows() const { return static_cast<GradientRow *>(row_buffer); }
+  ForceRow *force_rows() const { return static_cast<ForceRow *>(row_buffer); }
   // with failure (and no correction): only a particle that can leave out a neighbour sums LV and M
-  static bool row_wants_lvm(const PairRow &row)
+  static bool row_wants_lvm(const GradientRow &row)
   {
     return canLeaveOutNeighbours(row.failed, row.has_no_tension);
   }
