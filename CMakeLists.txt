@@ -19,6 +19,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# std::sqrt without errno (nothing here reads errno), and floating-point operations taken not to
+# trap (no trap is enabled): the compiler may then vectorise the pair loops' square roots and the
+# kernel's selects. Neither changes a value (IEEE arithmetic either way; no fast-math).
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree src/ folder the plugin is compiled against")
 set(LAMMPS_EXECUTABLE "" CACHE FILEPATH "lmp executable of that LAMMPS (used by bin/sph-lmp and the tests)")

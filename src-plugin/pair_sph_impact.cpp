@@ -70,6 +70,110 @@ PairSPHImpact::~PairSPHImpact()
   memory->destroy(candidate_j);
   memory->destroy(h_listed);
   memory->sfree(row_buffer);
+  memory->sfree(geometry.block);
+  memory->destroy(selected);
+}
+
+// room for the geometry of n pairs of one atom (grown, never shrunk)
+void PairSPHImpact::grow_geometry(int n)
+{
+  if (n <= geometry.capacity) return;
+  // a multiple of 8 doubles, so that every array starts on a 64-byte boundary
+  const int capacity = ((n + n / 4 + 64) + 7) / 8 * 8;
+  memory->sfree(geometry.block);
+  geometry.block = static_cast<double *>(
+      memory->smalloc(sizeof(double) * ListGeometry::NARRAYS * capacity, "pair:geometry"));
+  geometry.capacity = capacity;
+  double *next = geometry.block;
+  for (auto *array : {&geometry.xij[0], &geometry.xij[1], &geometry.xij[2], &geometry.r2,
+                      &geometry.r, &geometry.inv_r, &geometry.hij, &geometry.inv_h, &geometry.q,
+                      &geometry.g[0], &geometry.g[1], &geometry.g[2]}) {
+    *array = next;
+    next += capacity;
+  }
+}
+
+// the geometry of n pairs from their separations x_ij and h_ij, as pair_in_support computes it, in
+// contiguous arrays: this loop vectorises (the compiler's report: -fopt-info-vec)
+template <KernelType T, int D>
+static void pairGeometryFromSeparations(int n, const double *__restrict xij0,
+                                        const double *__restrict xij1,
+                                        const double *__restrict xij2,
+                                        const double *__restrict hij, double *__restrict r2s,
+                                        double *__restrict rs, double *__restrict inv_rs,
+                                        double *__restrict inv_hs, double *__restrict qs,
+                                        double *__restrict g0, double *__restrict g1,
+                                        double *__restrict g2)
+{
+  for (int k = 0; k < n; k++) {
+    const double x0 = xij0[k], x1 = xij1[k], x2 = xij2[k];
+    const double r2 = x0 * x0 + x1 * x1 + x2 * x2;
+    const double r = std::sqrt(r2);
+    const double inv_r = 1.0 / r;
+    const double inv_h = 1.0 / hij[k];
+    const double q = r * inv_h;
+    const double dWdr_over_r = Kernel::dWdrqOf<T, D>(q, inv_h) * inv_r;
+    r2s[k] = r2;
+    rs[k] = r;
+    inv_rs[k] = inv_r;
+    inv_hs[k] = inv_h;
+    qs[k] = q;
+    g0[k] = dWdr_over_r * x0;
+    g1[k] = dWdr_over_r * x1;
+    g2[k] = dWdr_over_r * x2;
+  }
+}
+
+// pair_in_support for each of jlist[0 .. n-1], into the arrays of `geometry` (room for n)
+template <class Row>
+void PairSPHImpact::list_geometry(const double *xi, double hi, const int *jlist, int n,
+                                  const Row *rows)
+{
+  // one loop per kernel and dimension, so that the loop has no branch
+  if (kernel.type == KernelType::WendlandC2) {
+    if (kernel.dimension == 2)
+      list_geometry_of<KernelType::WendlandC2, 2>(xi, hi, jlist, n, rows);
+    else
+      list_geometry_of<KernelType::WendlandC2, 3>(xi, hi, jlist, n, rows);
+  } else {
+    if (kernel.dimension == 2)
+      list_geometry_of<KernelType::CubicSpline, 2>(xi, hi, jlist, n, rows);
+    else
+      list_geometry_of<KernelType::CubicSpline, 3>(xi, hi, jlist, n, rows);
+  }
+}
+
+template <KernelType T, int D, class Row>
+void PairSPHImpact::list_geometry_of(const double *xi, double hi, const int *jlist, int n,
+                                     const Row *rows)
+{
+  ListGeometry &geo = geometry;
+  double *__restrict xij0 = geo.xij[0], *__restrict xij1 = geo.xij[1], *__restrict xij2 = geo.xij[2];
+  double *__restrict hijs = geo.hij;
+  const double xi0 = xi[0], xi1 = xi[1], xi2 = xi[2];
+  // the neighbours' positions and h gathered (without AVX2 there are no vector gathers)
+  for (int k = 0; k < n; k++) {
+    const Row &row = rows[jlist[k]];
+    xij0[k] = xi0 - row.x[0];
+    xij1[k] = xi1 - row.x[1];
+    xij2[k] = xi2 - row.x[2];
+    hijs[k] = 0.5 * (hi + row.h);
+  }
+  pairGeometryFromSeparations<T, D>(n, xij0, xij1, xij2, hijs, geo.r2, geo.r, geo.inv_r, geo.inv_h,
+                                    geo.q, geo.g[0], geo.g[1], geo.g[2]);
+}
+
+template <class Row>
+int PairSPHImpact::select_candidates(const double *xi, double hi, const int *jlist, int n,
+                                     const Row *rows, double factor, int *out)
+{
+  int selected_count = 0;
+  for (int jj = 0; jj < n; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    out[selected_count] = j;
+    selected_count += may_be_in_support(xi, rows[j].x, hi, rows[j].h, factor) ? 1 : 0;
+  }
+  return selected_count;
 }
 
 // rows for nall atoms (at least atom->nmax: grown with the atom arrays, not every step); their
@@ -297,6 +401,14 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
 {
   PairGeometry p;
   if (!pair_in_support(a.x, b.x, a.h, b.h, p)) return false;
+  force_term(a, b, p, t);
+  return true;
+}
+
+__attribute__((always_inline)) inline void PairSPHImpact::force_term(ForceSide &a, ForceSide &b,
+                                                                     const PairGeometry &p,
+                                                                     ForceTerm &t)
+{
   const double *xij = p.xij, *g = p.g;
   const double vij[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
   const double vx = vij[0] * xij[0] + vij[1] * xij[1] + vij[2] * xij[2];
@@ -370,7 +482,6 @@ __attribute__((always_inline)) inline bool PairSPHImpact::force_term(ForceSide &
   } else {
     for (int k = 0; k < 3; k++) t.xsph_a[k] = t.xsph_b[k] = 0.0;
   }
-  return true;
 }
 
 // the side of atom i in the force pass, from its row
@@ -549,17 +660,33 @@ void PairSPHImpact::compute(int eflag, int vflag)
       }
     }
 
-    const int *jlist = use_candidates ? &candidate_j[candidate_first[ii]] : firstneigh[i];
-    const int jnum = use_candidates ? candidate_first[ii + 1] - candidate_first[ii] : numneigh[i];
-    const double hi = side_i.h;
+    // the neighbours that may be within the support: the gradient pass's candidates, or those
+    // of the whole list; then the geometry of all of them in one vectorised loop
+    const int *jlist;
+    int jnum;
+    if (use_candidates) {
+      jlist = &candidate_j[candidate_first[ii]];
+      jnum = candidate_first[ii + 1] - candidate_first[ii];
+    } else {
+      if (numneigh[i] > max_selected) {
+        max_selected = numneigh[i] + 64;
+        memory->grow(selected, max_selected, "pair:selected");
+      }
+      jnum = select_candidates(side_i.x, side_i.h, firstneigh[i], numneigh[i], rows, 1.0, selected);
+      jlist = selected;
+    }
+    grow_geometry(jnum);
+    list_geometry(side_i.x, side_i.h, jlist, jnum, rows);
     for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      // beyond the support: skip before gathering j's state (force_term tests it exactly)
-      if (!may_be_in_support(side_i.x, rows[j].x, hi, rows[j].h, 1.0)) continue;
+      // beyond the support: skip before gathering j's state. A pair beyond the support has no
+      // image within it either (i and j are on the same side).
+      if (!geometry.in_support(jj)) continue;
+      const int j = jlist[jj];
+      PairGeometry p;
+      geometry.get(jj, p);
       ForceSide side_j;
       force_side(j, side_j);
-      // a pair beyond the support has no image within it either (i and j are on the same side)
-      if (!force_term(side_i, side_j, t)) continue;
+      force_term(side_i, side_j, p, t);
       double *sj = state[j];
       for (int k = 0; k < 3; k++) {
         fi[k] += t.f[k];
@@ -630,6 +757,13 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
 {
   PairGeometry p;
   if (!pair_in_support(a.x, b.x, a.h, b.h, p)) return false;
+  gradient_term(a, b, p, t);
+  return true;
+}
+
+inline void PairSPHImpact::gradient_term(const GradientSide &a, const GradientSide &b,
+                                         const PairGeometry &p, GradientTerm &t) const
+{
   const double *xij = p.xij, *g = p.g;
   const double vij[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
   // a crack is not a stretch of the intact side: an intact particle leaves a failed neighbour out
@@ -667,7 +801,6 @@ inline bool PairSPHImpact::gradient_term(const GradientSide &a, const GradientSi
   // LV_a -= V_b v_ab (x) g, M_a -= V_b x_ab (x) g; LV_b, M_b with V_a (the same products)
   t.Va = t.excluded_b ? 0.0 : a.volume;
   t.Vb = t.excluded_a ? 0.0 : b.volume;
-  return true;
 }
 
 inline void PairSPHImpact::add_gradient(double *s, bool lvm, double w, double V, const double *vg,
@@ -815,20 +948,27 @@ void PairSPHImpact::compute_velocity_gradient()
         }
     }
 
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    // i's candidates (the neighbours within the enlarged support), kept for the force pass; then
+    // their geometry in one vectorised loop
     candidate_first[ii] = ncandidates;
-    if (ncandidates + jnum > max_candidates) {
-      max_candidates = static_cast<int>(1.25 * (ncandidates + jnum)) + 1024;
+    if (ncandidates + numneigh[i] > max_candidates) {
+      max_candidates = static_cast<int>(1.25 * (ncandidates + numneigh[i])) + 1024;
       memory->grow(candidate_j, max_candidates, "pair:candidate_j");
     }
+    const int *jlist = &candidate_j[ncandidates];
+    const int jnum = select_candidates(side_i.x, side_i.h, firstneigh[i], numneigh[i], rows,
+                                       candidate_factor, &candidate_j[ncandidates]);
+    ncandidates += jnum;
+    grow_geometry(jnum);
+    list_geometry(side_i.x, side_i.h, jlist, jnum, rows);
     for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+      if (!geometry.in_support(jj)) continue;
+      const int j = jlist[jj];
       double *sj = state[j];
-      if (!may_be_in_support(side_i.x, rows[j].x, side_i.h, rows[j].h, candidate_factor)) continue;
-      candidate_j[ncandidates++] = j;
+      PairGeometry p;
+      geometry.get(jj, p);
       const GradientSide side_j = side(j);
-      if (!gradient_term(side_i, side_j, t)) continue;
+      gradient_term(side_i, side_j, p, t);
       add_gradient(si, side_i.wants_lvm, t.wa, t.Vb, t.vg_of_a(), t.xg, t.excluded_a, nullptr);
       add_gradient(sj, side_j.wants_lvm, t.wb, t.Va, t.vg_of_b(), t.xg, t.excluded_b, nullptr);
       if (rz) {

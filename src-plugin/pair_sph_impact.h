@@ -94,6 +94,47 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     return true;
   }
 
+  // The geometry of atom i's pairs with a list of neighbours (k = 0 .. n-1), each quantity in its
+  // own array: computed for all of them in one loop without a branch (the kernel is branch-free),
+  // which the compiler vectorises, and then read by the scalar loop of the pair terms. The
+  // arithmetic is that of pair_in_support, so the values are the same to the bit; a neighbour
+  // beyond the support gets numbers that nothing reads (in_support is false).
+  struct ListGeometry {
+    double *xij[3], *r2, *r, *inv_r, *hij, *inv_h, *q, *g[3];
+    static constexpr int NARRAYS = 13;
+    double *block = nullptr;
+    int capacity = 0;
+    bool in_support(int k) const
+    {
+      const double rc = Kernel::support * hij[k];
+      return r2[k] < rc * rc && r2[k] != 0.0;
+    }
+    void get(int k, PairGeometry &p) const
+    {
+      for (int a = 0; a < 3; a++) p.xij[a] = xij[a][k];
+      p.r2 = r2[k];
+      p.r = r[k];
+      p.inv_r = inv_r[k];
+      p.hij = hij[k];
+      p.inv_h = inv_h[k];
+      p.q = q[k];
+      for (int a = 0; a < 3; a++) p.g[a] = g[a][k];
+    }
+  };
+  ListGeometry geometry;
+  void grow_geometry(int n);
+  template <class Row>
+  void list_geometry(const double *xi, double hi, const int *jlist, int n, const Row *rows);
+  template <KernelType T, int D, class Row>
+  void list_geometry_of(const double *xi, double hi, const int *jlist, int n, const Row *rows);
+  // the entries of jlist[0 .. n-1] that may be within factor x the support of i, into out (room
+  // for n), in order, without a branch per neighbour; returns their number
+  template <class Row>
+  static int select_candidates(const double *xi, double hi, const int *jlist, int n,
+                               const Row *rows, double factor, int *out);
+  int *selected = nullptr;          // force pass without candidates: the neighbours it selects
+  int max_selected = 0;
+
   // Can j be within factor x the support of i? The cheap test that comes first in both passes.
   static inline bool may_be_in_support(const double *xi, const double *xj, double hi, double hj,
                                        double factor)
@@ -205,10 +246,13 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   static constexpr int MAX_IMAGES = 8;
 
   bool force_term(ForceSide &a, ForceSide &b, ForceTerm &t);
+  void force_term(ForceSide &a, ForceSide &b, const PairGeometry &p, ForceTerm &t);
   void force_side(int i, ForceSide &side);
   static void mirror_side(const ForceSide &s, const Reflection &mirror, MirrorBuffer &buf,
                           ForceSide &image);
   bool gradient_term(const GradientSide &a, const GradientSide &b, GradientTerm &t) const;
+  void gradient_term(const GradientSide &a, const GradientSide &b, const PairGeometry &p,
+                     GradientTerm &t) const;
   void add_gradient(double *s, bool lvm, double w, double V, const double *vg, const double *xg,
                     bool excluded, const Reflection *mirror) const;
   int pair_images(const double *xi, const double *xj, double rc, Reflection *images) const;

@@ -117,23 +117,30 @@ struct Kernel {
   }
   inline double dWdrq(double q, double inv_h) const
   {
+    if (type == KernelType::WendlandC2)
+      return dimension == 2 ? dWdrqOf<KernelType::WendlandC2, 2>(q, inv_h)
+                            : dWdrqOf<KernelType::WendlandC2, 3>(q, inv_h);
+    return dimension == 2 ? dWdrqOf<KernelType::CubicSpline, 2>(q, inv_h)
+                          : dWdrqOf<KernelType::CubicSpline, 3>(q, inv_h);
+  }
+  // dWdrq of kernel T in D dimensions: no branch at all, for the loops the compiler vectorises
+  template <KernelType T, int D>
+  static inline double dWdrqOf(double q, double inv_h)
+  {
+    static_assert(D == 2 || D == 3, "the kernels are normalised in 2D and 3D");
     const double inv_h2 = inv_h * inv_h;
-    const double inv_hd1 = dimension == 2 ? inv_h2 * inv_h : inv_h2 * inv_h2;    // 1/h^(d+1)
-    switch (type) {
-      case KernelType::WendlandC2: {
-        const double t = std::max(1.0 - 0.5 * q, 0.0);
-        // -5 sigma_d: -105/(16 pi) in 3D, -35/(4 pi) in 2D
-        const double c = dimension == 2 ? -35.0 / (4.0 * pi) : -105.0 / (16.0 * pi);
-        return c * inv_hd1 * q * t * t * t;
-      }
-      case KernelType::CubicSpline:
-      default: {
-        const double sigma = normalisation() * inv_hd1;
-        const double inner = sigma * (-3.0 * q + 2.25 * q * q);
-        const double t = std::max(2.0 - q, 0.0);
-        const double outer = sigma * (-0.75 * t * t);
-        return q < 1.0 ? inner : outer;
-      }
+    const double inv_hd1 = D == 2 ? inv_h2 * inv_h : inv_h2 * inv_h2;    // 1/h^(d+1)
+    if constexpr (T == KernelType::WendlandC2) {
+      const double t = std::max(1.0 - 0.5 * q, 0.0);
+      // -5 sigma_d: -105/(16 pi) in 3D, -35/(4 pi) in 2D
+      const double c = D == 2 ? -35.0 / (4.0 * pi) : -105.0 / (16.0 * pi);
+      return c * inv_hd1 * q * t * t * t;
+    } else {
+      const double sigma = (D == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi) * inv_hd1;
+      const double inner = sigma * (-3.0 * q + 2.25 * q * q);
+      const double t = std::max(2.0 - q, 0.0);
+      const double outer = sigma * (-0.75 * t * t);
+      return q < 1.0 ? inner : outer;
     }
   }
 
