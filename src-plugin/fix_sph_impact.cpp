@@ -26,10 +26,8 @@
 #include "fix_sph_damage.h"
 #include "pair_sph_impact.h"
 #include "physics/solid_update.h"
-#include "spatial_order.h"
 
 #include "atom.h"
-#include "atom_vec.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -38,7 +36,6 @@
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
-#include "neighbor.h"
 #include "output.h"
 #include "update.h"
 #include "utils.h"
@@ -108,20 +105,9 @@ FixSPHImpact::FixSPHImpact(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
-    if (word == "sort") {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Illegal fix sph/impact command: keyword sort needs a value (steps "
-                   "between sorts, 0 = off)");
-      sort_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (sort_every < 0)
-        error->all(FLERR, "Fix sph/impact sort {} must be >= 0 (steps between sorts; 0: off)",
-                   sort_every);
-      iarg += 2;
-      continue;
-    }
     if (word != "h0" && word != "hmin" && word != "hmax" && word != "cfl" && word != "dtmax")
       error->all(FLERR, "Unknown fix sph/impact keyword {}: expected h0, hmin, hmax, cfl, dtmax, "
-                 "symmetry, geometry or sort", word);
+                 "symmetry or geometry", word);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal fix sph/impact command: keyword {} needs a value", word);
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -144,7 +130,7 @@ FixSPHImpact::FixSPHImpact(LAMMPS *lmp, int narg, char **arg) :
       dtmax = value;
     } else {
       error->all(FLERR, "Unknown fix sph/impact keyword {}: expected h0, hmin, hmax, cfl, dtmax, "
-                 "symmetry, geometry or sort", word);
+                 "symmetry or geometry", word);
     }
     iarg += 2;
   }
@@ -183,74 +169,15 @@ FixSPHImpact::~FixSPHImpact()
   }
   memory->destroy(state);
   memory->destroy(peratom_output);
-  // LAMMPS' own atom sorting back as it was before this fix took the sorting over
-  if (lammps_sortfreq >= 0) atom->sortfreq = lammps_sortfreq;
 }
 
 int FixSPHImpact::setmask()
 {
-  int mask = INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
-  if (sort_every > 0) mask |= PRE_EXCHANGE;
-  return mask;
-}
-
-/* ----------------------------------------------------------------------
-   spatial order (keyword sort): the owned atoms along a Morton curve of cells of half the
-   neighbour cutoff (spatial_order.h), at the setup of each run and then every sort_every steps,
-   at the first reneighbouring from then on, before the atoms migrate (pre_exchange). LAMMPS' own
-   sort (atom_modify sort) comes after the migration and would undo it, so it is off while this
-   fix sorts. The atoms are permuted in place as Atom::sort does it, with AtomVec::copy (which
-   also moves the per-atom arrays of the fixes).
-------------------------------------------------------------------------- */
-
-void FixSPHImpact::setup_pre_exchange()
-{
-  if (sort_every > 0) sort_atoms();
-}
-
-void FixSPHImpact::pre_exchange()
-{
-  if (sort_every > 0 && update->ntimestep >= next_sort) sort_atoms();
-}
-
-void FixSPHImpact::sort_atoms()
-{
-  next_sort = (update->ntimestep / sort_every) * sort_every + sort_every;
-  const double cell = 0.5 * neighbor->cutneighmax;
-  const int nlocal = atom->nlocal;
-  if (!(cell > 0.0) || nlocal < 2) return;
-  SpatialOrder::mortonOrder(atom->x, nlocal, domain->dimension, cell, sort_keys, sort_order);
-  // the extra atom slot at the end for the swaps
-  if (nlocal == atom->nmax) atom->avec->grow(0);
-  // permute[k] = the old index of the atom that goes to k; current[k] = the old index of the
-  // atom now at k; each cycle of the permutation moved through the spare slot nlocal
-  const std::vector<int> &permute = sort_order;
-  sort_current.resize(nlocal);
-  for (int i = 0; i < nlocal; i++) sort_current[i] = i;
-  for (int i = 0; i < nlocal; i++) {
-    if (sort_current[i] == permute[i]) continue;
-    atom->avec->copy(i, nlocal, 0);
-    int empty = i;
-    while (permute[empty] != i) {
-      atom->avec->copy(permute[empty], empty, 0);
-      empty = sort_current[empty] = permute[empty];
-    }
-    atom->avec->copy(nlocal, empty, 0);
-    sort_current[empty] = permute[empty];
-  }
-  // the map of tags to indices for what runs before the migration rebuilds it
-  if (atom->map_style != Atom::MAP_NONE) {
-    atom->map_clear();
-    atom->map_set();
-  }
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 void FixSPHImpact::init()
 {
-  if (sort_every > 0 && atom->sortfreq > 0) {
-    if (lammps_sortfreq < 0) lammps_sortfreq = atom->sortfreq;
-    atom->sortfreq = 0;
-  }
   pair = dynamic_cast<PairSPHImpact *>(force->pair_match("^sph/impact$", 0, 0));
   if (!pair) error->all(FLERR, "Fix sph/impact requires pair_style sph/impact");
   auto damage_fixes = modify->get_fix_by_style("^sph/damage$");

@@ -19,7 +19,6 @@ FixStyle(sph/impact,SPHImpact::FixSPHImpact);
 #include "physics/symmetry.h"
 
 #include <string>
-#include <cstdint>
 #include <vector>
 
 namespace SPHImpact {
@@ -90,8 +89,6 @@ class FixSPHImpact : public LAMMPS_NS::Fix {
   void init() override;
   void setup_pre_force(int) override;
   void setup(int) override;
-  void setup_pre_exchange() override;
-  void pre_exchange() override;
   void initial_integrate(int) override;
   void pre_force(int) override;
   void final_integrate() override;
@@ -148,14 +145,6 @@ class FixSPHImpact : public LAMMPS_NS::Fix {
 
   std::vector<SymmetryPlane> planes;
   Geometry model_geometry;
-
-  // spatial order of the atoms (keyword sort)
-  int sort_every = 1000;               // steps between sorts (0: off)
-  LAMMPS_NS::bigint next_sort = 0;
-  int lammps_sortfreq = -1;            // atom_modify sort's frequency before this fix took over
-  std::vector<std::pair<std::uint64_t, int>> sort_keys;
-  std::vector<int> sort_order, sort_current;
-  void sort_atoms();
 
   void parse_symmetry(int narg, char **arg);
   void parse_geometry(const std::string &name);
