@@ -70,6 +70,7 @@ PairSPHImpact::~PairSPHImpact()
   memory->destroy(candidate_j);
   memory->destroy(h_listed);
   memory->sfree(row_buffer);
+  memory->sfree(points);
   memory->sfree(geometry.block);
   memory->destroy(selected);
 }
@@ -125,27 +126,24 @@ static void pairGeometryFromSeparations(int n, const double *__restrict xij0,
 }
 
 // pair_in_support for each of jlist[0 .. n-1], into the arrays of `geometry` (room for n)
-template <class Row>
-void PairSPHImpact::list_geometry(const double *xi, double hi, const int *jlist, int n,
-                                  const Row *rows)
+void PairSPHImpact::list_geometry(const double *xi, double hi, const int *jlist, int n)
 {
   // one loop per kernel and dimension, so that the loop has no branch
   if (kernel.type == KernelType::WendlandC2) {
     if (kernel.dimension == 2)
-      list_geometry_of<KernelType::WendlandC2, 2>(xi, hi, jlist, n, rows);
+      list_geometry_of<KernelType::WendlandC2, 2>(xi, hi, jlist, n);
     else
-      list_geometry_of<KernelType::WendlandC2, 3>(xi, hi, jlist, n, rows);
+      list_geometry_of<KernelType::WendlandC2, 3>(xi, hi, jlist, n);
   } else {
     if (kernel.dimension == 2)
-      list_geometry_of<KernelType::CubicSpline, 2>(xi, hi, jlist, n, rows);
+      list_geometry_of<KernelType::CubicSpline, 2>(xi, hi, jlist, n);
     else
-      list_geometry_of<KernelType::CubicSpline, 3>(xi, hi, jlist, n, rows);
+      list_geometry_of<KernelType::CubicSpline, 3>(xi, hi, jlist, n);
   }
 }
 
-template <KernelType T, int D, class Row>
-void PairSPHImpact::list_geometry_of(const double *xi, double hi, const int *jlist, int n,
-                                     const Row *rows)
+template <KernelType T, int D>
+void PairSPHImpact::list_geometry_of(const double *xi, double hi, const int *jlist, int n)
 {
   ListGeometry &geo = geometry;
   double *__restrict xij0 = geo.xij[0], *__restrict xij1 = geo.xij[1], *__restrict xij2 = geo.xij[2];
@@ -153,25 +151,24 @@ void PairSPHImpact::list_geometry_of(const double *xi, double hi, const int *jli
   const double xi0 = xi[0], xi1 = xi[1], xi2 = xi[2];
   // the neighbours' positions and h gathered (without AVX2 there are no vector gathers)
   for (int k = 0; k < n; k++) {
-    const Row &row = rows[jlist[k]];
-    xij0[k] = xi0 - row.x[0];
-    xij1[k] = xi1 - row.x[1];
-    xij2[k] = xi2 - row.x[2];
-    hijs[k] = 0.5 * (hi + row.h);
+    const SupportPoint &point = points[jlist[k]];
+    xij0[k] = xi0 - point.x[0];
+    xij1[k] = xi1 - point.x[1];
+    xij2[k] = xi2 - point.x[2];
+    hijs[k] = 0.5 * (hi + point.h);
   }
   pairGeometryFromSeparations<T, D>(n, xij0, xij1, xij2, hijs, geo.r2, geo.r, geo.inv_r, geo.inv_h,
                                     geo.q, geo.g[0], geo.g[1], geo.g[2]);
 }
 
-template <class Row>
 int PairSPHImpact::select_candidates(const double *xi, double hi, const int *jlist, int n,
-                                     const Row *rows, double factor, int *out)
+                                     double factor, int *out) const
 {
   int selected_count = 0;
   for (int jj = 0; jj < n; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     out[selected_count] = j;
-    selected_count += may_be_in_support(xi, rows[j].x, hi, rows[j].h, factor) ? 1 : 0;
+    selected_count += may_be_in_support(xi, points[j].x, hi, points[j].h, factor) ? 1 : 0;
   }
   return selected_count;
 }
@@ -184,6 +181,8 @@ void PairSPHImpact::grow_rows(int nall)
   max_rows = std::max(nall, atom->nmax);
   memory->sfree(row_buffer);
   row_buffer = memory->smalloc(ROW_BYTES * max_rows, "pair:rows");
+  memory->sfree(points);
+  points = static_cast<SupportPoint *>(memory->smalloc(sizeof(SupportPoint) * max_rows, "pair:points"));
 }
 
 void PairSPHImpact::allocate()
@@ -488,7 +487,7 @@ __attribute__((always_inline)) inline void PairSPHImpact::force_term(ForceSide &
 __attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, ForceSide &side)
 {
   const ForceRow &row = force_rows()[i];
-  side.x = row.x;
+  side.x = points[i].x;
   side.v = row.v;
   side.A = row.A;
   side.R = row.R;
@@ -605,7 +604,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
   for (int i = 0; i < nall; i++) {
     const double *s = state[i];
     ForceRow &row = rows[i];
-    for (int a = 0; a < 3; a++) row.x[a] = x[i][a];
+    for (int a = 0; a < 3; a++) points[i].x[a] = x[i][a];
     const double rho_sph = rz ? s[Column::ETA] : s[Column::RHO];
     const double inv_rho2 = 1.0 / (s[Column::RHO] * rho_sph);
     for (int k = 0; k < 6; k++) row.A[k] = s[Column::S + k] * inv_rho2;
@@ -616,6 +615,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
     row.rho = rho_sph;
     row.c = s[Column::SOUND];
     row.h = s[Column::H];
+    points[i].h = row.h;
     row.failed = damage && damage->failed(i);
     // a failed particle's A enters only pairs with a failed particle, and there with its
     // compressive part: taken once here, not in each of its pairs
@@ -672,11 +672,11 @@ void PairSPHImpact::compute(int eflag, int vflag)
         max_selected = numneigh[i] + 64;
         memory->grow(selected, max_selected, "pair:selected");
       }
-      jnum = select_candidates(side_i.x, side_i.h, firstneigh[i], numneigh[i], rows, 1.0, selected);
+      jnum = select_candidates(side_i.x, side_i.h, firstneigh[i], numneigh[i], 1.0, selected);
       jlist = selected;
     }
     grow_geometry(jnum);
-    list_geometry(side_i.x, side_i.h, jlist, jnum, rows);
+    list_geometry(side_i.x, side_i.h, jlist, jnum);
     for (int jj = 0; jj < jnum; jj++) {
       // beyond the support: skip before gathering j's state. A pair beyond the support has no
       // image within it either (i and j are on the same side).
@@ -869,12 +869,13 @@ void PairSPHImpact::compute_velocity_gradient()
   GradientRow *rows = gradient_rows();
   for (int i = 0; i < nall; i++) {
     GradientRow &row = rows[i];
-    for (int a = 0; a < 3; a++) row.x[a] = x[i][a];
+    for (int a = 0; a < 3; a++) points[i].x[a] = x[i][a];
     for (int a = 0; a < 3; a++) row.v[a] = v[i][a];
     row.m = rmass ? rmass[i] : mass[type[i]];
     const double rho = rz ? Axisymmetric::ringDensity(fix->hoop_radius(i), state[i][Column::RHO])
                           : state[i][Column::RHO];
     row.h = state[i][Column::H];
+    points[i].h = row.h;
     row.volume = row.m / rho;
     row.inv_rho = rz ? 1.0 : 1.0 / rho;
     row.failed = damage && damage->failed(i);
@@ -892,7 +893,7 @@ void PairSPHImpact::compute_velocity_gradient()
   auto side = [&](int i) {
     const GradientRow &row = rows[i];
     GradientSide s;
-    s.x = row.x;
+    s.x = points[i].x;
     s.v = row.v;
     s.m = row.m;
     s.inv_rho = row.inv_rho;
@@ -956,11 +957,11 @@ void PairSPHImpact::compute_velocity_gradient()
       memory->grow(candidate_j, max_candidates, "pair:candidate_j");
     }
     const int *jlist = &candidate_j[ncandidates];
-    const int jnum = select_candidates(side_i.x, side_i.h, firstneigh[i], numneigh[i], rows,
+    const int jnum = select_candidates(side_i.x, side_i.h, firstneigh[i], numneigh[i],
                                        candidate_factor, &candidate_j[ncandidates]);
     ncandidates += jnum;
     grow_geometry(jnum);
-    list_geometry(side_i.x, side_i.h, jlist, jnum, rows);
+    list_geometry(side_i.x, side_i.h, jlist, jnum);
     for (int jj = 0; jj < jnum; jj++) {
       if (!geometry.in_support(jj)) continue;
       const int j = jlist[jj];
@@ -1032,7 +1033,7 @@ double PairSPHImpact::memory_usage()
 {
   return (double) max_first * sizeof(int) + (double) max_candidates * sizeof(int) +
       (double) max_h_listed * sizeof(double) +
-      (double) max_rows * ROW_BYTES;
+      (double) max_rows * (ROW_BYTES + sizeof(SupportPoint));
 }
 
 /* ---------------------------------------------------------------------- */

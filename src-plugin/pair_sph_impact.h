@@ -123,15 +123,13 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   };
   ListGeometry geometry;
   void grow_geometry(int n);
-  template <class Row>
-  void list_geometry(const double *xi, double hi, const int *jlist, int n, const Row *rows);
-  template <KernelType T, int D, class Row>
-  void list_geometry_of(const double *xi, double hi, const int *jlist, int n, const Row *rows);
+  void list_geometry(const double *xi, double hi, const int *jlist, int n);
+  template <KernelType T, int D>
+  void list_geometry_of(const double *xi, double hi, const int *jlist, int n);
   // the entries of jlist[0 .. n-1] that may be within factor x the support of i, into out (room
   // for n), in order, without a branch per neighbour; returns their number
-  template <class Row>
-  static int select_candidates(const double *xi, double hi, const int *jlist, int n,
-                               const Row *rows, double factor, int *out);
+  int select_candidates(const double *xi, double hi, const int *jlist, int n, double factor,
+                        int *out) const;
   int *selected = nullptr;          // force pass without candidates: the neighbours it selects
   int max_selected = 0;
 
@@ -151,15 +149,18 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // is atom i within the cutoff of a symmetry plane?
   inline bool near_symmetry_plane(int i) const;
 
-  // Compact copies of what each pass's neighbour loops read of each atom (owned and ghost), one
-  // row per atom, filled at the start of the pass from the atom and fix arrays; the loops then
-  // read them instead of atom->x and the 62-column state rows. A row begins with the position and
-  // h (the support test, which every listed neighbour gets: one 32-byte piece, never split across
-  // cache lines), then what a pair within the support reads, and last what few pairs read. The
-  // force pass's sigma/rho^2 is computed once per atom, not per pair. Both passes' rows live in
-  // one buffer: each pass refills it with its own rows.
-  struct alignas(32) GradientRow {
+  // Compact copies of what each pass's neighbour loops read of each atom (owned and ghost), filled
+  // at the start of the pass from the atom and fix arrays; the loops then read them instead of
+  // atom->x and the 62-column state rows. The support test, which every listed neighbour gets,
+  // reads only the atom's SupportPoint (32 bytes: two atoms per cache line); a pair within the
+  // support reads its row. The force pass's sigma/rho^2 is computed once per atom, not per pair.
+  // Both passes' rows live in one buffer: each pass refills it with its own rows.
+  struct alignas(32) SupportPoint {
     double x[3], h;
+  };
+  SupportPoint *points = nullptr;
+  struct alignas(32) GradientRow {
+    double h;
     double v[3];                    // half-step velocity
     double m;
     double volume, inv_rho;         // m / rho and 1 / rho (RZ: rho is eta = 2 pi r rho, inv_rho 1)
@@ -171,9 +172,9 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     double sigma[6];                // with failure: sigma = S - P I if row_wants_lvm (the normal
                                     // stress along a pair with a failed neighbour)
   };
-  static_assert(sizeof(GradientRow) == 160, "GradientRow: 160 bytes");
+  static_assert(sizeof(GradientRow) == 128, "GradientRow: two cache lines");
   struct alignas(32) ForceRow {
-    double x[3], h;
+    double h;
     double v[3];                    // predicted velocity
     double m;
     double A[6];                    // sigma/rho^2 = (S - P I)/rho^2 (Voigt; of a failed particle
@@ -187,7 +188,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     double area, inv_shepard;       // RZ: the ring's cross-section, 1 / its partition of unity
     double R[6];                    // artificial stress (read only where a side has tension)
   };
-  static_assert(sizeof(ForceRow) == 224, "ForceRow: 224 bytes");
+  static_assert(sizeof(ForceRow) == 192, "ForceRow: three cache lines");
   static constexpr size_t ROW_BYTES = sizeof(ForceRow) > sizeof(GradientRow) ? sizeof(ForceRow)
                                                                               : sizeof(GradientRow);
   void *row_buffer = nullptr;       // max_rows rows of either pass
