@@ -72,96 +72,7 @@ PairSPHImpact::~PairSPHImpact()
   memory->sfree(row_buffer);
   memory->sfree(points);
   memory->sfree(geometry.block);
-  memory->sfree(lanes.block);
   memory->destroy(selected);
-}
-
-// room for the plain force terms of n pairs of one atom (grown, never shrunk)
-void PairSPHImpact::grow_lanes(int n)
-{
-  if (n <= lanes.capacity) return;
-  const int capacity = ((n + n / 4 + 64) + 7) / 8 * 8;
-  memory->sfree(lanes.block);
-  lanes.block = static_cast<double *>(
-      memory->smalloc(sizeof(double) * PlainForceLanes::NARRAYS * capacity, "pair:lanes"));
-  lanes.capacity = capacity;
-  double *next = lanes.block;
-  for (auto *array : {&lanes.v[0], &lanes.v[1], &lanes.v[2], &lanes.A[0], &lanes.A[1], &lanes.A[2],
-                      &lanes.A[3], &lanes.A[4], &lanes.A[5], &lanes.m, &lanes.rho, &lanes.c,
-                      &lanes.f[0], &lanes.f[1], &lanes.f[2], &lanes.de_a, &lanes.de_b,
-                      &lanes.vsig}) {
-    *array = next;
-    next += capacity;
-  }
-}
-
-// force_term of a plain pair (no failed side, no artificial stress, 3D, no XSPH) for n pairs
-// from arrays: the same operations in the same order, so the same values to the bit. Side a's
-// values are scalars; this loop vectorises (the compiler's report: -fopt-info-vec).
-static void plainForceTerms(int n, double alpha, double beta, const double *va,
-                            const double *Aa, double ma, double rhoa, double ca,
-                            const double *__restrict xij0, const double *__restrict xij1,
-                            const double *__restrict xij2, const double *__restrict r2s,
-                            const double *__restrict rs, const double *__restrict hijs,
-                            const double *__restrict g0, const double *__restrict g1,
-                            const double *__restrict g2, const double *__restrict vb0,
-                            const double *__restrict vb1, const double *__restrict vb2,
-                            const double *__restrict Ab0, const double *__restrict Ab1,
-                            const double *__restrict Ab2, const double *__restrict Ab3,
-                            const double *__restrict Ab4, const double *__restrict Ab5,
-                            const double *__restrict mb, const double *__restrict rhob,
-                            const double *__restrict cb, double *__restrict f0,
-                            double *__restrict f1, double *__restrict f2,
-                            double *__restrict de_a, double *__restrict de_b,
-                            double *__restrict vsig)
-{
-  ArtificialViscosity viscosity;
-  viscosity.alpha = alpha;
-  viscosity.beta = beta;
-  const double va0 = va[0], va1 = va[1], va2 = va[2];
-  for (int k = 0; k < n; k++) {
-    const double xij[3] = {xij0[k], xij1[k], xij2[k]};
-    const double g[3] = {g0[k], g1[k], g2[k]};
-    const double vij[3] = {va0 - vb0[k], va1 - vb1[k], va2 - vb2[k]};
-    const double vx = vij[0] * xij[0] + vij[1] * xij[1] + vij[2] * xij[2];
-    const double Pi = viscosity.Pi(vx, r2s[k], hijs[k], 0.5 * (ca + cb[k]), 0.5 * (rhoa + rhob[k]));
-    const double D[6] = {-Pi, -Pi, -Pi, 0.0, 0.0, 0.0};
-    const double Ab[6] = {Ab0[k], Ab1[k], Ab2[k], Ab3[k], Ab4[k], Ab5[k]};
-    double Aag[3], Abg[3], Dg[3];
-    symmetricTimesVector(Aa, g, Aag);
-    symmetricTimesVector(Ab, g, Abg);
-    symmetricTimesVector(D, g, Dg);
-    const double mm = ma * mb[k];
-    f0[k] = mm * (Aag[0] + Abg[0] + Dg[0]);
-    f1[k] = mm * (Aag[1] + Abg[1] + Dg[1]);
-    f2[k] = mm * (Aag[2] + Abg[2] + Dg[2]);
-    const double power_a = -(vij[0] * Aag[0] + vij[1] * Aag[1] + vij[2] * Aag[2]);
-    const double power_b = -(vij[0] * Abg[0] + vij[1] * Abg[1] + vij[2] * Abg[2]);
-    const double heat = -0.5 * (vij[0] * Dg[0] + vij[1] * Dg[1] + vij[2] * Dg[2]);
-    de_a[k] = mb[k] * (power_a + heat);
-    de_b[k] = ma * (power_b + heat);
-    vsig[k] = signalVelocity(ca, cb[k], vx, rs[k]);
-  }
-}
-
-// j's inputs of the plain force terms gathered from the rows, then the terms of all n pairs
-void PairSPHImpact::plain_force_terms(const ForceSide &a, const int *jlist, int n)
-{
-  const ForceRow *rows = force_rows();
-  PlainForceLanes &L = lanes;
-  for (int k = 0; k < n; k++) {
-    const ForceRow &row = rows[jlist[k]];
-    for (int d = 0; d < 3; d++) L.v[d][k] = row.v[d];
-    for (int d = 0; d < 6; d++) L.A[d][k] = row.A[d];
-    L.m[k] = row.m;
-    L.rho[k] = row.rho;
-    L.c[k] = row.c;
-  }
-  const ListGeometry &G = geometry;
-  plainForceTerms(n, viscosity.alpha, viscosity.beta, a.v, a.A, a.m,
-                  a.rho, a.c, G.xij[0], G.xij[1], G.xij[2], G.r2, G.r, G.hij, G.g[0], G.g[1],
-                  G.g[2], L.v[0], L.v[1], L.v[2], L.A[0], L.A[1], L.A[2], L.A[3], L.A[4], L.A[5],
-                  L.m, L.rho, L.c, L.f[0], L.f[1], L.f[2], L.de_a, L.de_b, L.vsig);
 }
 
 // room for the geometry of n pairs of one atom (grown, never shrunk)
@@ -682,8 +593,6 @@ void PairSPHImpact::compute(int eflag, int vflag)
 
   // the neighbours to visit: the gradient pass's candidates when they hold, else the whole list
   const bool use_candidates = candidates_valid();
-  // the plain pairs' terms vectorised: in 3D without XSPH (PlainForceLanes)
-  const bool plain_lanes = !rz_pairs && !xsph;
 
   // the rows of owned and ghost atoms: A = sigma/rho^2 once per atom (RZ: sigma/(rho eta), and
   // the pair terms' density is eta, the kernel-summed ring density of the gradient pass:
@@ -768,12 +677,6 @@ void PairSPHImpact::compute(int eflag, int vflag)
     }
     grow_geometry(jnum);
     list_geometry(side_i.x, side_i.h, jlist, jnum);
-    // the plain pairs' terms, all at once (those of the other pairs are computed but not used)
-    const bool i_plain = plain_lanes && !side_i.failed;
-    if (i_plain) {
-      grow_lanes(jnum);
-      plain_force_terms(side_i, jlist, jnum);
-    }
     for (int jj = 0; jj < jnum; jj++) {
       // beyond the support: skip before gathering j's state. A pair beyond the support has no
       // image within it either (i and j are on the same side).
@@ -783,20 +686,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
       geometry.get(jj, p);
       ForceSide side_j;
       force_side(j, side_j);
-      // plain: no failed side and no artificial stress term (force_term's test)
-      if (i_plain && !side_j.failed && !(stress_epsilon > 0.0 && !(side_i.zero_r && side_j.zero_r))) {
-        t.f[0] = lanes.f[0][jj];
-        t.f[1] = lanes.f[1][jj];
-        t.f[2] = lanes.f[2][jj];
-        for (int k = 0; k < 3; k++) t.xij[k] = p.xij[k];
-        t.de_a = lanes.de_a[jj];
-        t.de_b = lanes.de_b[jj];
-        t.vsig = lanes.vsig[jj];
-        t.hoop_a = t.hoop_b = 0.0;
-        for (int k = 0; k < 3; k++) t.xsph_a[k] = t.xsph_b[k] = 0.0;
-      } else {
-        force_term(side_i, side_j, p, t);
-      }
+      force_term(side_i, side_j, p, t);
       double *sj = state[j];
       for (int k = 0; k < 3; k++) {
         fi[k] += t.f[k];

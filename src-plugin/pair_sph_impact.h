@@ -133,24 +133,6 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   int *selected = nullptr;          // force pass without candidates: the neighbours it selects
   int max_selected = 0;
 
-  // The force pass's terms of atom i's plain pairs, those with neither a failed side nor an
-  // artificial stress (most pairs), in 3D without XSPH: j's inputs gathered into arrays, then the
-  // terms of all of them in one loop the compiler vectorises, with the arithmetic of force_term,
-  // so the same values to the bit. The other pairs take force_term one by one.
-  struct PlainForceLanes {
-    // inputs, of j
-    double *v[3], *A[6], *m, *rho, *c;
-    // outputs: force on i, de/dt of i and j, signal velocity
-    double *f[3], *de_a, *de_b, *vsig;
-    static constexpr int NARRAYS = 18;
-    double *block = nullptr;
-    int capacity = 0;
-  };
-  PlainForceLanes lanes;
-  void grow_lanes(int n);
-  struct ForceSide;
-  void plain_force_terms(const ForceSide &a, const int *jlist, int n);
-
   // Can j be within factor x the support of i? The cheap test that comes first in both passes.
   static inline bool may_be_in_support(const double *xi, const double *xj, double hi, double hj,
                                        double factor)
