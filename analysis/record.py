@@ -41,20 +41,20 @@ NAME_PATTERN = r"v(?P<speed>\d+(?:\.\d*)?)_t(?P<thickness>\d+(?:\.\d*)?)"
 # the settings that decide a case's answers; "model" is 3d (the full, half and quarter models:
 # the analysis reads the last two as the full model they mirror) or rz (axisymmetric)
 IDENTITY = ("speed_km_s", "thickness_mm", "diameter_mm", "materials", "material_sha256",
-            "plate_material", "projectile_material", "dx_mm", "side_mm", "plate", "edges", "model", "x0_mm", "y0_mm", "temperature",
+            "plate_material", "projectile_material", "dx_mm", "side_mm", "plate", "edges", "model", "x0_mm", "y0_mm", "angle_deg", "temperature",
             "melt", "spall", "softening", "friction")
 PHYSICS = ("temperature", "melt", "spall", "softening", "friction")
 # what answers without a record are taken to be: the study's geometry, the only one the
 # repository ran before the record
 LEGACY = {"diameter_mm": 1.0, "materials": "literature", "plate_material": "Al6061-T6",
           "projectile_material": "Al2024-T3", "plate": "square", "edges": "held",
-          "x0_mm": 0.0, "y0_mm": 0.0}
+          "x0_mm": 0.0, "y0_mm": 0.0, "angle_deg": 0.0}
 # the material files of `materials` (the deck's ${potentials}/Al_${materials}.sphimpact)
 POTENTIALS = Path(__file__).resolve().parents[1] / "potentials"
 # the record's density of each atom type
 DENSITY_KEYS = {1: "rho1_kg_m3", 2: "rho2_kg_m3"}
 UNITS = {"speed_km_s": "km/s", "thickness_mm": "mm", "diameter_mm": "mm", "dx_mm": "mm",
-         "side_mm": "mm", "x0_mm": "mm", "y0_mm": "mm"}
+         "side_mm": "mm", "x0_mm": "mm", "y0_mm": "mm", "angle_deg": "degrees"}
 
 _ALL = set(IDENTITY)
 # study kind -> the settings a case and a study must share for the study to count for the case
@@ -172,6 +172,9 @@ def identity_from_record(name: str, record: dict) -> Identity:
     # a record of the deck before its friction variable: fix sph/damage's default, none
     if physics and values.get("friction") is None:
         values["friction"] = 0.0
+    # a record of the deck before its angle variable: a normal impact
+    if case and values.get("angle_deg") is None:
+        values["angle_deg"] = 0.0
     if values.get("material_sha256") == "unknown":
         values["material_sha256"] = None
     return Identity(name, values, True)

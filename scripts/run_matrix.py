@@ -149,6 +149,7 @@ SETTINGS = (("speed_km_s", "speed", None), ("thickness_mm", "thickness", None),
             ("diameter_mm", "diameter", 1.0), ("dx_mm", "dx", None), ("side_mm", "side", None),
             ("plate", "plate", "square"), ("edges", "edges", "held"),
             ("symmetry", "symmetry", "none"), ("x0_mm", "x0", 0.0), ("y0_mm", "y0", 0.0),
+            ("angle_deg", "angle", 0.0),
             ("xshift", "xshift", None), ("yshift", "yshift", None), ("zshift", "zshift", None),
             ("materials", "materials", "literature"), ("material_file", "material_file", None),
             ("plate_material", "target_material", "Al6061-T6"),
@@ -157,7 +158,7 @@ SETTINGS = (("speed_km_s", "speed", None), ("thickness_mm", "thickness", None),
             ("melt", "melt", "lindemann"), ("spall", "spall", "material"),
             ("softening", "softening", "crack_band"), ("friction", "friction", 0.0))
 NUMBERS = {"speed_km_s", "thickness_mm", "diameter_mm", "dx_mm", "side_mm", "x0_mm", "y0_mm",
-           "xshift", "yshift", "zshift", "friction"}
+           "angle_deg", "xshift", "yshift", "zshift", "friction"}
 MATERIAL_FILE = "material_file"
 # deck variables the runner sets itself (its own options, or the resume machinery)
 RUNNER_VARIABLES = {"speed": "--speeds", "thickness": "--thicknesses", "time": "--time",

@@ -271,7 +271,8 @@ def rz_bowl_frames(ridge_radius, hole_columns=0, deeper_axis=0, n=24, speed=5000
 # the settings of examples/impact/in.impact's default case (its run record's "case" and "physics")
 RECORD_CASE = {"speed_km_s": 5.0, "thickness_mm": 1.0, "diameter_mm": 1.0, "dx_mm": 0.125,
                "side_mm": 8.0, "plate": "square", "edges": "held", "symmetry": "none",
-               "x0_mm": 0.0, "y0_mm": 0.0, "xshift": 0.0, "yshift": 0.0, "zshift": 0.0,
+               "x0_mm": 0.0, "y0_mm": 0.0, "angle_deg": 0.0, "xshift": 0.0, "yshift": 0.0,
+               "zshift": 0.0,
                "materials": "literature", "material_file": "/repo/potentials/Al_literature.sphimpact",
                "material_sha256": "unknown", "plate_material": "Al6061-T6",
                "projectile_material": "Al2024-T3", "rho1_kg_m3": 2703.0, "rho2_kg_m3": 2785.0}

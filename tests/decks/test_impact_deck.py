@@ -361,11 +361,45 @@ def test_quarter_and_half_models_are_the_full_model_on_their_lattice(tmp_path):
     (dict(symmetry="eighth"), "symmetry eighth is not none, half, quarter or axisymmetric"),
     (dict(symmetry="quarter", xshift=0), "particle(s) lie exactly on the plane and would coincide"),
     (dict(balance="rcb"), "balance rcb is not shift or none"),
+    (dict(angle=90), "angle 90 is not in [0, 90) degrees"),
+    (dict(angle=-5), "angle -5 is not in [0, 90) degrees"),
+    (dict(symmetry="quarter", angle=30), "an oblique impact (angle 30) is not symmetric about "
+     "x = 0: symmetry quarter cannot model it"),
+    (dict(symmetry="axisymmetric", angle=30), "an oblique impact (angle 30) is not symmetric "
+     "about x = 0: symmetry axisymmetric cannot model it"),
 ])
 def test_bad_symmetric_decks(tmp_path, variables, message):
     rc, output = deck_error(tmp_path, dict(TINY, **variables))
     assert rc != 0 or "ERROR" in output
     assert message in output, output[-2000:]
+
+
+@pytest.mark.parametrize("symmetry", ["half", "none"])
+def test_oblique_impact_starts_on_a_trajectory_through_the_impact_point(tmp_path, symmetry):
+    """-var angle: the sphere moves at the impact speed, at the angle from the plate normal in the
+    x-z plane, and its centre's trajectory brings the sphere (radius diameter/2) to the plate's
+    front face (half a spacing above the front row of sites) at the impact point x0. Computed
+    here from the particles of the first frame, not with the deck's formula."""
+    angle, x0, speed = 30.0, 0.2e-3, 5000.0
+    given = dict(TINY, symmetry=symmetry, angle=angle, x0=x0 * 1e3, time=0.005, dumpevery=0)
+    lmp(tmp_path / symmetry, given)
+    frame = next(iter_dump(tmp_path / symmetry / "dump.impact"))
+    ball = frame["type"] == 2
+    dx = TINY["dx"] * 1e-3
+    theta = np.radians(angle)
+    for column, expected in (("vx", speed * np.sin(theta)), ("vy", 0.0),
+                             ("vz", -speed * np.cos(theta))):
+        np.testing.assert_allclose(frame[column][ball], expected, rtol=1e-12, atol=1e-9,
+                                   err_msg=column)
+    record = json.loads((tmp_path / symmetry / "run.json").read_text())
+    assert record["case"]["angle_deg"] == angle
+    plate = frame["type"] == 1
+    face = frame["z"][plate].max() + 0.5 * dx
+    xc, zc = frame["x"][ball].mean(), frame["z"][ball].mean()
+    t_contact = (zc - 0.5 * TINY.get("diameter", 1) * 1e-3 - face) / (speed * np.cos(theta))
+    assert t_contact > 0
+    x_contact = xc + speed * np.sin(theta) * t_contact
+    assert abs(x_contact - x0) < 0.25 * dx, (x_contact, x0)
 
 
 def test_friction_reaches_fix_sph_damage_and_needs_the_crack_band(tmp_path):
