@@ -95,6 +95,8 @@ _ALL = (
            row="rear cloud leading edge", column="rear edge"),
     Answer("rear_mean_axial_velocity_km_s", "rear debris mean axial velocity", "km/s",
            row="rear cloud mean axial velocity"),
+    Answer("front_direction_deg", "front ejecta momentum, angle from the front normal", "deg"),
+    Answer("rear_direction_deg", "rear debris momentum, angle from the rear normal", "deg"),
 )
 ANSWERS: dict[str, Answer] = {a.key: a for a in _ALL}
 

@@ -13,8 +13,16 @@ With m_i the particle masses, over the particles of the cloud:
 and the same for the front ejecta with +vz. The percentile, not the maximum, is the leading edge
 because single SPH particles can be much faster than the cloud. NaN when the cloud is empty.
 
+The cloud's direction is that of its momentum p = sum m_i v_i (of an oblique impact, in the
+x-z plane): the angle between p and the cloud's outward normal (-z rear, +z front),
+theta = atan2(|p_xy|, p . n) in degrees (0: straight out of the face, 90: along it), and the
+azimuth of its in-plane part, atan2(p_y, p_x) in degrees from +x, NaN where |p_xy| <= 1e-9 |p|
+(a normal impact: no in-plane direction). A symmetric model's frame is the mirrored full model,
+so its p is the full model's.
+
 Axisymmetric model: z is the axial coordinate (analysis.case) and m_i each ring's mass, so the
-means are the whole cloud's. Its rings are not of equal mass (m = 2 pi r rho0 dx^2), so the
+means are the whole cloud's; a ring's radial velocity carries no momentum (its parts move apart),
+so the direction is 0 (along the axis) and the azimuth NaN. Its rings are not of equal mass (m = 2 pi r rho0 dx^2), so the
 leading edge is the mass-weighted percentile (`weighted_percentile`, each ring at the middle of
 its share of the cumulative mass): the axial velocity that (100 - P) % of the cloud's mass
 exceeds, which is what the 3D model's particle percentile is (its particles have one mass per
@@ -39,6 +47,8 @@ class CloudVelocities:
     fastest: float       # m/s
     mean_axial: float    # m/s, mass-weighted
     mean_speed: float    # m/s, mass-weighted
+    direction: float = math.nan    # degrees between the momentum and the outward normal
+    azimuth: float = math.nan      # degrees from +x of the momentum's in-plane part
 
 
 @dataclass
@@ -55,7 +65,9 @@ class CloudResult:
                         f"{name}_leading_edge_velocity_km_s": c.lead * km,
                         f"{name}_fastest_particle_km_s": c.fastest * km,
                         f"{name}_mean_axial_velocity_km_s": c.mean_axial * km,
-                        f"{name}_mean_speed_km_s": c.mean_speed * km})
+                        f"{name}_mean_speed_km_s": c.mean_speed * km,
+                        f"{name}_direction_deg": c.direction,
+                        f"{name}_azimuth_deg": c.azimuth})
         return out
 
 
@@ -88,6 +100,21 @@ def cloud_velocities(axial: np.ndarray, speed: np.ndarray, mass: np.ndarray,
                            float((mass * axial).sum() / total), float((mass * speed).sum() / total))
 
 
+def momentum_direction(velocity: np.ndarray, mass: np.ndarray, outward: float) -> tuple[float, float]:
+    """(theta, azimuth) in degrees of the momentum sum m_i v_i of particles with velocities
+    `velocity` (n x 3) against the outward normal (0, 0, outward): the module docstring."""
+    if len(mass) == 0:
+        return math.nan, math.nan
+    p = (mass[:, None] * velocity).sum(axis=0)
+    in_plane = math.hypot(p[0], p[1])
+    if not np.linalg.norm(p) > 0:
+        return math.nan, math.nan
+    theta = math.degrees(math.atan2(in_plane, outward * p[2]))
+    azimuth = (math.degrees(math.atan2(p[1], p[0])) if in_plane > 1e-9 * np.linalg.norm(p)
+               else math.nan)
+    return theta, azimuth
+
+
 def debris_cloud(case: Case, percentile: float = 99.0) -> CloudResult:
     f = case.frame
     classes = case.classes
@@ -95,9 +122,17 @@ def debris_cloud(case: Case, percentile: float = 99.0) -> CloudResult:
     speed = np.sqrt(f["vx"] ** 2 + f["vy"] ** 2 + f["vz"] ** 2)
     rear, front = classes == 2, classes == 1
     rz = case.axisymmetric
-    return CloudResult(percentile,
-                       cloud_velocities(-f["vz"][rear], speed[rear], mass[rear], percentile, rz),
-                       cloud_velocities(f["vz"][front], speed[front], mass[front], percentile, rz))
+    clouds = []
+    for members, outward in ((rear, -1.0), (front, 1.0)):
+        cloud = cloud_velocities(outward * f["vz"][members], speed[members], mass[members],
+                                 percentile, rz)
+        if cloud.n and rz:
+            cloud.direction = 0.0
+        elif cloud.n:
+            velocity = np.column_stack([f["vx"][members], f["vy"][members], f["vz"][members]])
+            cloud.direction, cloud.azimuth = momentum_direction(velocity, mass[members], outward)
+        clouds.append(cloud)
+    return CloudResult(percentile, clouds[0], clouds[1])
 
 
 def plot_cloud(case: Case, path: str | Path, slab: float | None = None, max_points: int = 300000,

@@ -458,6 +458,13 @@ def rear_ridge(rear: Profile, dx: float) -> Ridge:
                  -mirrored.bottom)
 
 
+def oblique_angle(case: Case) -> float:
+    """The impact's angle from the plate normal (degrees) of the case's run record, 0 without
+    one (normal impacts only before the deck's angle variable)."""
+    record = case.record or {}
+    return float(record.get("case", {}).get("angle_deg", 0.0) or 0.0)
+
+
 def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 16,
                    slab: float | None = None, r_max: float | None = None,
                    material: str = "plate", body_speed: float = 0.25) -> CraterResult:
@@ -493,6 +500,17 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     profile_depth = g.z_front - ridge.bottom if ridge.found else math.nan
     found = ridge.found and profile_depth >= 0.5 * dx
     diameter = 2 * ridge.radius if found else math.nan
+    angle = oblique_angle(case)
+    if angle:
+        # an oblique crater is not round: the mean ridge radius over the sectors around the
+        # impact axis is no diameter of it; its axes are the sections' (x downrange, y across)
+        diameter = math.nan
+        note = (f"{case.dump}: oblique impact (angle {angle:g} degrees): no crater_diameter_mm "
+                f"(the crater is not round; its axes are crater_diameter_x_mm, downrange, and "
+                f"crater_diameter_y_mm, across); hole_diameter_mm is twice the distance from the "
+                f"impact axis to the nearest plate particle, a lower bound for a hole off that axis")
+        if note not in case.warnings:
+            case.warnings.append(note)
     sections = []
     for u, v in ((x - g.axis[0], y - g.axis[1]), (y - g.axis[1], x - g.axis[0])):
         if rz:

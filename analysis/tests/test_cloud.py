@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from analysis.case import load_case
-from analysis.cloud import debris_cloud, plot_cloud
+from analysis.cloud import debris_cloud, momentum_direction, plot_cloud
 from synth_dumps import DX, M1, M2, RHO, first_frame, join, lattice_plate, particles, write_dump
 
 
@@ -32,8 +32,15 @@ def test_rear_cloud_velocities(tmp_path):
     assert result.rear.n == n
     assert result.front.fastest == 30.0 and result.front.mean_axial == pytest.approx(20.0)
     assert result.front.lead == pytest.approx(10 + 0.99 * 20)
+    # the momentum (3 sum m, 0, -sum m |vz|): leaning downrange (+x) from -z
+    assert result.rear.direction == pytest.approx(
+        math.degrees(math.atan2(3.0 * m.sum(), (m * speeds).sum())))
+    assert result.rear.azimuth == pytest.approx(0.0)
+    # straight out of the front face: no in-plane direction
+    assert result.front.direction == pytest.approx(0.0) and math.isnan(result.front.azimuth)
     summary = result.summary()
     assert summary["rear_leading_edge_velocity_km_s"] == pytest.approx(0.99001)
+    assert summary["rear_direction_deg"] == pytest.approx(result.rear.direction)
     path = plot_cloud(load_case(dump, densities=RHO), tmp_path / "cloud.png", max_points=500, result=result)
     assert path.stat().st_size > 1000
 
@@ -44,3 +51,21 @@ def test_empty_cloud_is_nan(tmp_path):
                                             (10, 1e-6, particles(x, y, z))])
     result = debris_cloud(load_case(dump, densities=RHO))
     assert result.rear.n == 0 and math.isnan(result.rear.lead)
+
+
+def test_momentum_direction_by_hand():
+    """theta from the outward normal and the azimuth from +x of sum m v, worked out by hand."""
+    mass = np.array([1.0, 3.0])
+    # rear (outward -z): p = (4, 0, -4): 45 degrees, downrange
+    theta, azimuth = momentum_direction(np.array([[1.0, 0, -1], [1.0, 0, -1]]), mass, -1.0)
+    assert theta == pytest.approx(45.0) and azimuth == pytest.approx(0.0)
+    # front (outward +z): p = (-4, 4, 4): atan(sqrt 2) = 54.7356 degrees, azimuth 135
+    theta, azimuth = momentum_direction(np.array([[-1.0, 1, 1], [-1.0, 1, 1]]), mass, 1.0)
+    assert theta == pytest.approx(54.735610317) and azimuth == pytest.approx(135.0)
+    # moving back into the face: more than 90 degrees from the outward normal
+    theta, _ = momentum_direction(np.array([[1.0, 0, 1]]), np.array([1.0]), -1.0)
+    assert theta == pytest.approx(135.0)
+    # a mirrored pair cancels in-plane: no azimuth; no particles: NaN
+    theta, azimuth = momentum_direction(np.array([[2.0, 0, -1], [-2.0, 0, -1]]), np.ones(2), -1.0)
+    assert theta == pytest.approx(0.0) and math.isnan(azimuth)
+    assert all(math.isnan(a) for a in momentum_direction(np.zeros((0, 3)), np.zeros(0), 1.0))

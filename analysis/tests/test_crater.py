@@ -37,6 +37,20 @@ def test_front_crater_diameter_within_one_spacing(tmp_path, ridge_radius):
     assert abs(body.diameter - expected) <= DX
 
 
+def test_oblique_impact_gives_the_crater_axes_not_a_diameter(tmp_path):
+    """A case whose run record has an angle: the sections' ridge-to-ridge lengths (the axes) as
+    for a round crater, no ridge-to-ridge diameter, and a warning that says why."""
+    case = _case(tmp_path, crater_plate(1.27e-3))
+    case.record = {"case": {"angle_deg": 30.0}, "physics": {}}
+    result = measure_crater(case)
+    assert result.found and math.isnan(result.diameter)
+    assert abs(result.diameter_x - 2.54e-3) <= DX and abs(result.diameter_y - 2.54e-3) <= DX
+    assert any("oblique impact (angle 30 degrees): no crater_diameter_mm" in w
+               for w in case.warnings)
+    measure_crater(case)
+    assert sum("oblique impact" in w for w in case.warnings) == 1
+
+
 def test_flat_plate_has_no_crater(tmp_path):
     case = _case(tmp_path, particles(*lattice_plate()))
     result = measure_crater(case)

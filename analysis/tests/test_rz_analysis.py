@@ -107,6 +107,8 @@ def test_rz_cloud_is_mass_weighted(tmp_path):
     assert cloud.rear.lead == pytest.approx(2050.0)
     assert cloud.rear.lead != pytest.approx(np.percentile(v, 90.0))   # not the rings' percentile
     assert cloud.front.mean_axial == pytest.approx((0.5 * 2000 + 3.5 * 1500 + 10.5 * 40) / 14.5)
+    # rings move along the axis as a whole (their radial velocities carry no momentum)
+    assert cloud.rear.direction == 0.0 and math.isnan(cloud.rear.azimuth)
 
 
 def test_weighted_percentile():
