@@ -507,8 +507,10 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
         diameter = math.nan
         note = (f"{case.dump}: oblique impact (angle {angle:g} degrees): no crater_diameter_mm "
                 f"(the crater is not round; its axes are crater_diameter_x_mm, downrange, and "
-                f"crater_diameter_y_mm, across); hole_diameter_mm is twice the distance from the "
-                f"impact axis to the nearest plate particle, a lower bound for a hole off that axis")
+                f"crater_diameter_y_mm, across); crater_depth_mm is the floor around the impact "
+                f"axis, not the crater's deepest point downrange; hole_diameter_mm is twice the "
+                f"distance from the impact axis to the nearest plate particle, a lower bound for a "
+                f"hole off that axis")
         if note not in case.warnings:
             case.warnings.append(note)
     sections = []
