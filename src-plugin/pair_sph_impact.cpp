@@ -1033,7 +1033,9 @@ double PairSPHImpact::memory_usage()
 {
   return (double) max_first * sizeof(int) + (double) max_candidates * sizeof(int) +
       (double) max_h_listed * sizeof(double) +
-      (double) max_rows * (ROW_BYTES + sizeof(SupportPoint));
+      (double) max_rows * (ROW_BYTES + sizeof(SupportPoint)) +
+      (double) geometry.capacity * ListGeometry::NARRAYS * sizeof(double) +
+      (double) max_selected * sizeof(int);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -101,7 +101,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // beyond the support gets numbers that nothing reads (in_support is false).
   struct ListGeometry {
     double *xij[3], *r2, *r, *inv_r, *hij, *inv_h, *q, *g[3];
-    static constexpr int NARRAYS = 13;
+    static constexpr int NARRAYS = 12;
     double *block = nullptr;
     int capacity = 0;
     bool in_support(int k) const
