@@ -129,17 +129,7 @@ static void pairGeometryFromSeparations(int n, const double *__restrict xij0,
 void PairSPHImpact::list_geometry(const double *xi, double hi, const int *jlist, int n)
 {
   // one loop per kernel and dimension, so that the loop has no branch
-  if (kernel.type == KernelType::WendlandC2) {
-    if (kernel.dimension == 2)
-      list_geometry_of<KernelType::WendlandC2, 2>(xi, hi, jlist, n);
-    else
-      list_geometry_of<KernelType::WendlandC2, 3>(xi, hi, jlist, n);
-  } else {
-    if (kernel.dimension == 2)
-      list_geometry_of<KernelType::CubicSpline, 2>(xi, hi, jlist, n);
-    else
-      list_geometry_of<KernelType::CubicSpline, 3>(xi, hi, jlist, n);
-  }
+  kernel.dispatch([&](auto kernel_type, auto d) { list_geometry_of<kernel_type, d>(xi, hi, jlist, n); });
 }
 
 template <KernelType T, int D>

@@ -21,6 +21,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <type_traits>
 
 namespace SPHImpact {
 
@@ -37,12 +38,30 @@ struct Kernel {
 
   inline double supportRadius(double h) const { return support * h; }
 
+  template <KernelType T, int D>
+  static constexpr double normalisationOf()
+  {
+    if constexpr (T == KernelType::WendlandC2) return D == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
+    return D == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
+  }
+  // f(KernelType constant, dimension constant) for this kernel's type and dimension: one branch
+  // here, so that what f instantiates (a pair loop, a kernel function) has none
+  template <class F>
+  inline auto dispatch(F &&f) const
+  {
+    using Cubic = std::integral_constant<KernelType, KernelType::CubicSpline>;
+    using Wendland = std::integral_constant<KernelType, KernelType::WendlandC2>;
+    using Two = std::integral_constant<int, 2>;
+    using Three = std::integral_constant<int, 3>;
+    if (type == KernelType::WendlandC2)
+      return dimension == 2 ? f(Wendland(), Two()) : f(Wendland(), Three());
+    return dimension == 2 ? f(Cubic(), Two()) : f(Cubic(), Three());
+  }
   // the normalisation constant sigma_d of W = sigma_d / h^d f(q): 1/pi and 21/(16 pi) in 3D,
   // 10/(7 pi) and 7/(4 pi) in 2D
   inline double normalisation() const
   {
-    if (type == KernelType::WendlandC2) return dimension == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
-    return dimension == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
+    return dispatch([](auto kernel_type, auto d) { return normalisationOf<kernel_type, d>(); });
   }
   // 1/h^d from 1/h
   inline double inversePowerD(double inv_h) const
@@ -117,11 +136,7 @@ struct Kernel {
   }
   inline double dWdrq(double q, double inv_h) const
   {
-    if (type == KernelType::WendlandC2)
-      return dimension == 2 ? dWdrqOf<KernelType::WendlandC2, 2>(q, inv_h)
-                            : dWdrqOf<KernelType::WendlandC2, 3>(q, inv_h);
-    return dimension == 2 ? dWdrqOf<KernelType::CubicSpline, 2>(q, inv_h)
-                          : dWdrqOf<KernelType::CubicSpline, 3>(q, inv_h);
+    return dispatch([&](auto kernel_type, auto d) { return dWdrqOf<kernel_type, d>(q, inv_h); });
   }
   // dWdrq of kernel T in D dimensions: no branch at all, for the loops the compiler vectorises
   template <KernelType T, int D>
@@ -136,7 +151,7 @@ struct Kernel {
       const double c = D == 2 ? -35.0 / (4.0 * pi) : -105.0 / (16.0 * pi);
       return c * inv_hd1 * q * t * t * t;
     } else {
-      const double sigma = (D == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi) * inv_hd1;
+      const double sigma = normalisationOf<T, D>() * inv_hd1;
       const double inner = sigma * (-3.0 * q + 2.25 * q * q);
       const double t = std::max(2.0 - q, 0.0);
       const double outer = sigma * (-0.75 * t * t);
