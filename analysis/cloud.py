@@ -22,10 +22,10 @@ so its p is the full model's.
 
 Axisymmetric model: z is the axial coordinate (analysis.case) and m_i each ring's mass, so the
 means are the whole cloud's; a ring's radial velocity carries no momentum (its parts move apart),
-so the direction is 0 (along the axis) and the azimuth NaN. Its rings are not of equal mass (m = 2 pi r rho0 dx^2), so the
-leading edge is the mass-weighted percentile (`weighted_percentile`, each ring at the middle of
-its share of the cumulative mass): the axial velocity that (100 - P) % of the cloud's mass
-exceeds, which is what the 3D model's particle percentile is (its particles have one mass per
+so the direction is 0 (along the axis) and the azimuth NaN. Its rings are not of equal mass
+(m = 2 pi r rho0 dx^2), so the leading edge is the mass-weighted percentile
+(`weighted_percentile`, each ring at the middle of its share of the cumulative mass): the axial
+velocity that (100 - P) % of the cloud's mass exceeds, which is what the 3D model's particle percentile is (its particles have one mass per
 material, 2703 and 2785 kg/m^3 x dx^3). Unweighted, the percentile of rings would be one of the
 r-z cross-section, which gives the light rings near the axis the weight of the heavy outer ones.
 """
@@ -106,12 +106,11 @@ def momentum_direction(velocity: np.ndarray, mass: np.ndarray, outward: float) -
     if len(mass) == 0:
         return math.nan, math.nan
     p = (mass[:, None] * velocity).sum(axis=0)
-    in_plane = math.hypot(p[0], p[1])
-    if not np.linalg.norm(p) > 0:
+    in_plane, norm = math.hypot(p[0], p[1]), float(np.linalg.norm(p))
+    if not norm > 0:
         return math.nan, math.nan
     theta = math.degrees(math.atan2(in_plane, outward * p[2]))
-    azimuth = (math.degrees(math.atan2(p[1], p[0])) if in_plane > 1e-9 * np.linalg.norm(p)
-               else math.nan)
+    azimuth = math.degrees(math.atan2(p[1], p[0])) if in_plane > 1e-9 * norm else math.nan
     return theta, azimuth
 
 
