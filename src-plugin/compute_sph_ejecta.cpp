@@ -7,11 +7,18 @@
    other fragment to the front or rear ejecta (physics/fragments.h has the definitions).
 
    Parallel, without gathering atoms:
-     1. links: an occasional full neighbour list with the linking length; every rank joins its
-        owned atoms and their neighbours (owned or ghost) within it into local sets (union-find);
+     1. links: every rank joins the pairs of a half neighbour list within the linking length
+        (owned atoms and their neighbours, owned or ghost) into local sets (union-find). The list
+        is pair sph/impact's own (its cutoff covers the default linking length), so the compute
+        keeps no list of its own: an occasional list at the neighbour cutoff held 4 bytes per
+        pair, a quarter of the memory of a run. A linking length beyond the pair's
+        cutoff builds an occasional half list;
      2. labels: every atom starts with its atom ID; repeat { forward comm of the labels to the
-        ghosts; every set takes its smallest label } until no owned label changes on any rank,
-        as compute cluster/atom does. The label is then the smallest atom ID of the fragment;
+        ghosts; every set takes its smallest label; reverse comm of the ghosts' labels to their
+        owners, who keep the smaller } until no owned label changes on any rank. The reverse
+        step is there because a half list with newton on holds a pair of atoms on two ranks on
+        one of them only (compute cluster/atom needs a full list instead). The label is then the
+        smallest atom ID of the fragment;
      3. sums: every rank sums its owned atoms by label into pieces; MPI_Allgatherv of the pieces
         (fragments, not atoms), merged by label in the same order on every rank, gives every rank
         the same fragments and the same answers.
@@ -164,6 +171,7 @@ ComputeSPHEjecta::ComputeSPHEjecta(LAMMPS *lmp, int narg, char **arg) :
   size_local_cols = EjectaLocal::NCOLUMNS;
   size_local_rows = 0;
   comm_forward = 1;
+  comm_reverse = 1;
   dynamic_group_allow = 0;
   check_static_groups();
 }
@@ -248,8 +256,10 @@ void ComputeSPHEjecta::init()
   if (neighbor->style == Neighbor::MULTI)
     error->all(FLERR, "Compute sph/ejecta requires neighbor style bin or nsq (got multi)");
 
-  // full: a pair of atoms on two ranks links them on both
-  auto *request = neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  // built only where the pair's list cannot serve (links_list): unbuilt, it holds one page (400
+  // kB) and no per-atom arrays. LAMMPS keeps a custom cutoff only above the pair's (a shorter one
+  // gives the pair's cutoff)
+  auto *request = neighbor->add_request(this, NeighConst::REQ_OCCASIONAL);
   request->set_cutoff(cutoff + skin);
 
   analysed_step = -1;
@@ -379,6 +389,7 @@ void ComputeSPHEjecta::init_list(int, NeighList *ptr)
 void ComputeSPHEjecta::setup()
 {
   analysed_step = -1;
+  ghosts_in_run = atom->nghost;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -431,8 +442,9 @@ void ComputeSPHEjecta::find_fragments()
     memory->create(peratom, nmax, 2, "sph/ejecta:peratom");
   }
 
+  check_ghosts();
   comm->forward_comm();    // current ghost positions
-  neighbor->build_one(list);
+  const NeighList *links_list = this->links_list();
 
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -447,11 +459,11 @@ void ComputeSPHEjecta::find_fragments()
   // 1. local links within the linking length
   const double cutsq = cutoff * cutoff;
   UnionFind links(nall);
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  for (int ii = 0; ii < links_list->inum; ii++) {
+    const int i = links_list->ilist[ii];
     if (!in_group[i]) continue;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+    const int *jlist = links_list->firstneigh[i];
+    for (int jj = 0; jj < links_list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!in_group[j]) continue;
       const double dx = x[i][0] - x[j][0];
@@ -465,7 +477,11 @@ void ComputeSPHEjecta::find_fragments()
   int loop = 0;
   for (; loop < MAXLOOP; loop++) {
     comm->forward_comm(this);
-    const int changed = relaxLabels(links, label, in_group, nlocal) > 0 ? 1 : 0;
+    std::size_t lowered = relaxLabels(links, label, in_group, nlocal);
+    reverse_lowered = 0;
+    comm->reverse_comm(this);
+    lowered += reverse_lowered;
+    const int changed = lowered > 0 ? 1 : 0;
     int anychanged = 0;
     MPI_Allreduce(&changed, &anychanged, 1, MPI_INT, MPI_MAX, world);
     if (!anychanged) break;
@@ -619,6 +635,57 @@ int ComputeSPHEjecta::pack_forward_comm(int n, int *list, double *buf, int, int 
 void ComputeSPHEjecta::unpack_forward_comm(int n, int first, double *buf)
 {
   for (int k = 0; k < n; k++) label[first + k] = buf[k];
+}
+
+int ComputeSPHEjecta::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) buf[k] = label[first + k];
+  return n;
+}
+
+// an owner takes its ghost's label where it is smaller; 0 is the label of an atom outside the
+// group, whose ghosts are outside it too
+void ComputeSPHEjecta::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; k++) {
+    double &mine = label[list[k]];
+    if (buf[k] > 0.0 && buf[k] < mine) {
+      mine = buf[k];
+      reverse_lowered++;
+    }
+  }
+}
+
+// commands that move atoms between ranks (displace_atoms, change_box, ...) drop the ghost atoms
+// until the next run sets them up again: outside a run the compute's communication would then
+// write past the atoms
+void ComputeSPHEjecta::check_ghosts()
+{
+  if (update->whichflag != 0) {
+    ghosts_in_run = atom->nghost;
+    return;
+  }
+  const int dropped = (ghosts_in_run > 0 && atom->nghost == 0) ? 1 : 0;
+  int anydropped = 0;
+  MPI_Allreduce(&dropped, &anydropped, 1, MPI_INT, MPI_MAX, world);
+  if (anydropped)
+    error->all(FLERR, "Compute sph/ejecta {} invoked outside a run after the ghost atoms were "
+               "dropped by a command that moves atoms between ranks (such as displace_atoms): "
+               "use run 0 before it", id);
+}
+
+/* ----------------------------------------------------------------------
+   the half list of the links: pair sph/impact's where its cutoff covers the linking length, else
+   the compute's occasional list. Either holds the pairs of the last neighbour list build (LAMMPS
+   builds an occasional list once per build, from the same bins): a pair within the linking
+   length now was within it plus the skin then, as for the pair's own sums
+------------------------------------------------------------------------- */
+
+const NeighList *ComputeSPHEjecta::links_list()
+{
+  if (cutoff <= force->pair->cutforce) return pair->list;
+  neighbor->build_one(list);
+  return list;
 }
 
 double ComputeSPHEjecta::memory_usage()

@@ -49,6 +49,8 @@ class ComputeSPHEjecta : public LAMMPS_NS::Compute {
   void compute_local() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
  private:
@@ -68,8 +70,12 @@ class ComputeSPHEjecta : public LAMMPS_NS::Compute {
   std::vector<LAMMPS_NS::bigint> initial_type_count;    // per-type masses: atoms of each type
   bool first_init_done;
 
-  class LAMMPS_NS::NeighList *list;
+  class LAMMPS_NS::NeighList *list;    // occasional half list (built only where links_list needs it)
   PairSPHImpact *pair;
+  const class LAMMPS_NS::NeighList *links_list();
+  void check_ghosts();
+  std::size_t reverse_lowered = 0;         // owned labels lowered by the last reverse comm
+  int ghosts_in_run = 0;                   // ghost atoms at the last run's setup or analysis
 
   int nmax;
   double *label;                 // fragment label of owned and ghost atoms (forward comm)

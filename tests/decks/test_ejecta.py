@@ -199,19 +199,28 @@ def test_two_separated_blobs(tmp_path):
 
 
 @pytest.mark.parametrize("factor,fragments", [(0.99, 1), (1.01, 12)])
-@pytest.mark.parametrize("cutoff", ["default", "given"])
+@pytest.mark.parametrize("cutoff", ["default", "given", "beyond_pair"])
 def test_chain_just_inside_and_outside_the_linking_length(tmp_path, factor, fragments, cutoff):
-    # 12 atoms on a line at spacing factor x the linking length, plus a plate far away
-    cut = CUT if cutoff == "default" else 2.0 * A
+    # 12 atoms on a line at spacing factor x the linking length, plus a plate far away. The
+    # default and a given linking length within the pair's cutoff (2 hmax h0 = 3 A) link through
+    # the pair's neighbour list; one beyond it (3.5 A, with the ghost range to match) through the
+    # compute's own list
+    cut = {"default": CUT, "given": 2.0 * A, "beyond_pair": 3.5 * A}[cutoff]
     chain = np.column_stack([np.arange(12) * factor * cut / A, np.zeros(12), np.full(12, 10.0)])
     atoms = Atoms().block((0, 0, 0), (2, 2, 1), 1).add(chain, 1)
     compute = "compute ej all sph/ejecta" + ("" if cutoff == "default" else f" cutoff {cut!r}")
-    vector, frame, _, _ = run_constructed(tmp_path / "run", atoms, ((-1, 30), (-2, 4), (-1, 12)),
-                                          compute=compute, cluster_cut=cut)
+    extra = f"comm_modify cutoff {4.0 * A!r}" if cutoff == "beyond_pair" else ""
+    # (compute cluster/atom refuses a cutoff beyond the pair's: there the reference is scipy's)
+    cluster_cut = min(cut, 3.0 * A)
+    vector, frame, (pos, _, _, ids), _ = run_constructed(
+        tmp_path / "run", atoms, ((-1, 12 * cut / A + 2), (-2, 4), (-1, 12)), compute=compute,
+        cluster_cut=cluster_cut, extra=extra)
     assert vector["fragments"] == fragments + 1
     assert vector["front_count"] == fragments
     assert vector["front_mass"] == pytest.approx(12 * MASS[1], rel=1e-12)
-    assert np.array_equal(frame["c_ej[1]"], frame["c_cl"])
+    assert np.array_equal(by_id(frame, "c_ej[1]"), fof_labels(pos, ids, cut)[np.argsort(ids)])
+    if cluster_cut == cut:
+        assert np.array_equal(frame["c_ej[1]"], frame["c_cl"])
 
 
 def snake_and_blobs():
@@ -256,6 +265,44 @@ def test_fragments_across_rank_boundaries_on_1_2_and_4_ranks(tmp_path):
             assert vector[name] == pytest.approx(vector1[name], rel=1e-12), (n, name)
         assert vector["local_atoms"] == vector1["local_atoms"]
         assert_bookkeeping(vector)
+
+
+def two_blocks(tmp_path, moved=0):
+    """Two blocks 10 spacings apart along y (two fragments), the second one moved by `moved`
+    spacings along y."""
+    atoms = Atoms().block((0, 0, 0), (3, 3, 2), 1).block((0, 10 + moved, 3), (3, 13 + moved, 4), 2)
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    write_data(tmp_path / "config.data", atoms, ((-1, 5), (-1, 15), (-1, 6)))
+
+
+def after_run_deck(tail):
+    return constructed_deck(extra="compute after all sph/ejecta", processors="* 1 1") + tail
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_after_a_run_the_fragments_are_those_of_the_run(tmp_path, nprocs):
+    """write_dump after the run (outside it) gives the fragments that the run's dump gave, from a
+    compute that the run did not invoke."""
+    two_blocks(tmp_path)
+    run_ok(after_run_deck("write_dump all custom after.dump id c_after[1] modify sort id"),
+           tmp_path, nprocs=nprocs)
+    during, after = read_last_frame(tmp_path / "atoms.dump"), read_last_frame(tmp_path / "after.dump")
+    assert len(np.unique(during["c_ej[1]"])) == 2
+    assert np.array_equal(during["id"], after["id"])
+    assert np.array_equal(during["c_ej[1]"], after["c_after[1]"])
+
+
+def test_between_runs_on_2_ranks_after_the_ghosts_were_dropped(tmp_path):
+    # displace_atoms moves atoms between ranks and drops the ghost atoms: an error, not a crash
+    two_blocks(tmp_path)
+    result = run_deck(after_run_deck(f"""group upper type 2
+displace_atoms upper move 0 {-10 * A!r} 0 units box
+write_dump all custom after.dump id c_after[1]
+"""), tmp_path, nprocs=2)
+    assert result.returncode != 0
+    assert ("Compute sph/ejecta after invoked outside a run after the ghost atoms were dropped"
+            in result.output)
+    assert "use run 0 before it" in result.output
 
 
 @pytest.mark.parametrize("nprocs", [1, 4])
