@@ -503,7 +503,8 @@ void FixSPHImpact::advance_state(double dt)
     const bool tracked = damage && damage->tracks(i);
     solid.S = tracked ? damage->effective_deviator(i) : fromVoigt(&s[Column::S]);
     solid.eps_p = s[Column::EPS_P];
-    Eigen::Matrix3d L = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&s[Column::L]);
+    const double *sums = pair->gradient_sums(i);
+    Eigen::Matrix3d L = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&sums[GradientSum::L]);
     // RZ: the pair sums -sum_j m_j v_ij (x) grad W over the kernel-summed ring density
     if (rz()) L /= s[Column::ETA];
     Eigen::Matrix3d L_continuity = L;
@@ -512,10 +513,10 @@ void FixSPHImpact::advance_state(double dt)
     // (LV and M leave them out, and LV M^-1 is exact for linear fields over the neighbours it
     // keeps). Where |det M| <= 1e-3 (too few intact neighbours) the plain sum over all neighbours
     // stands: unbiased, the particle then deforms with the debris around it
-    const bool renormalise = damage && s[Column::EXCLUDED] > 0.0;
+    const bool renormalise = damage && sums[GradientSum::EXCLUDED] > 0.0;
     if (corrected || renormalise) {
-      Eigen::Matrix3d LV = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&s[Column::LV]);
-      Eigen::Matrix3d M = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&s[Column::M]);
+      Eigen::Matrix3d LV = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&sums[GradientSum::LV]);
+      Eigen::Matrix3d M = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&sums[GradientSum::M]);
       // RZ: the sums have no azimuthal row or column; M's r-z block is inverted (M_thetatheta = 1)
       if (rz()) M(2, 2) = 1.0;
       Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
@@ -605,7 +606,7 @@ void FixSPHImpact::initial_integrate(int)
     for (int a = 0; a < 3; a++) {
       v[i][a] += dtfm * f[i][a];
       s[Column::VEST + a] = v[i][a] + dtfm * f[i][a];
-      const double drift = xsph ? v[i][a] + xsph_epsilon * s[Column::XSPH + a] : v[i][a];
+      const double drift = xsph ? v[i][a] + xsph_epsilon * pair->force_sums(i)[ForceSum::XSPH + a] : v[i][a];
       x[i][a] += dtv * drift;
     }
     if (!planes.empty()) reflect_at_planes(i);
@@ -633,7 +634,7 @@ void FixSPHImpact::add_energy_rate(double dt)
 {
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) state[i][Column::ENERGY] += dt * state[i][Column::DE_PAIR];
+    if (mask[i] & groupbit) state[i][Column::ENERGY] += dt * pair->force_sums(i)[ForceSum::DE];
 }
 
 void FixSPHImpact::end_of_step()
@@ -656,7 +657,7 @@ void FixSPHImpact::set_timestep()
     const double *s = state[i];
     if (isolated(s)) continue;    // ballistic: any time step moves it exactly
     const double speed = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double vsig = std::max(s[Column::VSIG], s[Column::SOUND] + speed);
+    const double vsig = std::max(pair->force_sums(i)[ForceSum::VSIG], s[Column::SOUND] + speed);
     if (vsig > 0.0) dtmin_local = std::min(dtmin_local, cfl * s[Column::H] / vsig);
   }
   double dt;
@@ -703,7 +704,7 @@ void FixSPHImpact::fill_output()
     double *o = peratom_output[i];
     for (int k = 0; k < 6; k++) o[Output::STRESS + k] = s[Column::S + k];
     for (int k = 0; k < 3; k++) o[Output::STRESS + k] -= s[Column::PRESSURE];
-    o[Output::ENERGY_RATE] = s[Column::DE_PAIR];
+    o[Output::ENERGY_RATE] = pair->force_sums(i)[ForceSum::DE];
   }
 }
 

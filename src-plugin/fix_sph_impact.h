@@ -29,7 +29,9 @@ struct Material;
 
 // Columns of the per-atom state array FixSPHImpact::state. The first NPERSIST columns are the
 // state proper: they migrate with atoms and are written to restart files. The others are derived
-// every step (pressure, sound speed, artificial stress) or accumulated by the pair style.
+// every step (pressure, sound speed, artificial stress) or kept from the pair style's passes
+// between steps. The sums of the passes themselves (velocity gradient, heating, signal velocity,
+// XSPH) live in the pair style's slots (PairSPHImpact::gradient_sums, force_sums).
 namespace Column {
   enum {
     RHO,             // mass density (kg/m^3)
@@ -51,24 +53,17 @@ namespace Column {
                                   // Set with the pressure, used in the next step's gradient pass:
                                   // carried with migrating atoms, sent to ghosts with the
                                   // half-step velocities
-    DE_PAIR,                // force pass sum: de/dt, stress power and dissipative heating (W/kg)
-    VSIG,                   // force pass max: signal velocity (m/s)
-    HOOP,                   // force pass sum (RZ): kappa, the discrete 1/r of the hoop terms
-                            // (physics/axisymmetric.h); used by the next step's hoop strain rate,
-                            // so carried with migrating atoms
-    XSPH,                   // force pass sum: XSPH velocity correction, 3 values (m/s)
-    L = XSPH + 3,           // gradient pass sum: velocity gradient dv_a/dx_b, 9 values row-major
-                            // (RZ: -sum_j m_j v_ij (x) grad W, divided by ETA in the state update)
-    NEIGHBOURS = L + 9,     // gradient pass sum: number of neighbours within the kernel support
-    EXCLUDED = NEIGHBOURS + 1,    // gradient pass sum: failed neighbours left out of LV and M
-    ETA = EXCLUDED + 1,     // gradient pass sum (RZ): the kernel sum of ring masses sum_j m_j W_ij
+    HOOP,                   // RZ: kappa, the discrete 1/r of the hoop terms (physics/
+                            // axisymmetric.h) of the last force pass; used by the next step's
+                            // hoop strain rate, so carried with migrating atoms
+    NEIGHBOURS,             // the gradient pass's number of neighbours within the kernel support
+                            // (0: an isolated particle)
+    ETA,                    // RZ: the gradient pass's kernel sum of ring masses sum_j m_j W_ij
                             // with the particle itself and the axis images (kg/m^2); sent to
                             // ghosts for the force pass
-    SHEPARD = ETA + 1,      // gradient pass sum (RZ): sum_j A_j W_ij of the rings' cross-sections
+    SHEPARD,                // RZ: the gradient pass's sum_j A_j W_ij of the rings' cross-sections
                             // A (the partition of unity, < 1 at free faces); sent to ghosts
-    LV = SHEPARD + 1,       // gradient pass sum: sum_j V_j (v_j - v_i) (x) grad W, 9 values
-    M = LV + 9,             // gradient pass sum: sum_j V_j (x_j - x_i) (x) grad W, 9 values
-    NCOLUMNS = M + 9
+    NCOLUMNS
   };
 }
 

@@ -50,7 +50,7 @@ static inline void symmetricTimesVector(const double *A, const double *x, double
 PairSPHImpact::PairSPHImpact(LAMMPS *lmp) :
     Pair(lmp), stress_epsilon(0.3), stress_exponent(4), correction(false), xsph_epsilon(0.0),
     temperature_model(Material::TemperatureModel::Thermal),
-    melt_model(Material::MeltModel::Lindemann), fix(nullptr), reverse_first(Column::L),
+    melt_model(Material::MeltModel::Lindemann), fix(nullptr), reverse_gradient(true),
     reverse_count(0)
 {
   single_enable = 0;
@@ -69,7 +69,7 @@ PairSPHImpact::~PairSPHImpact()
   memory->destroy(candidate_first);
   memory->destroy(candidate_j);
   memory->destroy(h_listed);
-  memory->sfree(row_buffer);
+  memory->sfree(slots);
   memory->sfree(points);
   memory->sfree(geometry.block);
   memory->destroy(selected);
@@ -169,8 +169,8 @@ void PairSPHImpact::grow_rows(int nall)
 {
   if (nall <= max_rows) return;
   max_rows = std::max(nall, atom->nmax);
-  memory->sfree(row_buffer);
-  row_buffer = memory->smalloc(ROW_BYTES * max_rows, "pair:rows");
+  memory->sfree(slots);
+  slots = static_cast<Slot *>(memory->smalloc(sizeof(Slot) * max_rows, "pair:slots"));
   memory->sfree(points);
   points = static_cast<SupportPoint *>(memory->smalloc(sizeof(SupportPoint) * max_rows, "pair:points"));
 }
@@ -344,9 +344,9 @@ void PairSPHImpact::init_style()
     for (int itype = 1; itype <= atom->ntypes; itype++)
       type_initial_spacing[itype] = std::cbrt(atom->mass[itype] / material_of_type(itype).density);
 
-  // reverse communication: the force pass sends heating, signal velocity [, XSPH]; the velocity
-  // gradient pass sends L [, LV and M]
-  comm_reverse = std::max(Column::XSPH - Column::DE_PAIR + 3, Column::NCOLUMNS - Column::L);
+  // reverse communication: the force pass sends heating, signal velocity, hoop sum [, XSPH]; the
+  // velocity gradient pass sends L and the counts [, LV and M]
+  comm_reverse = std::max<int>(ForceSum::COUNT, GradientSum::COUNT);
 
   // SPH_IMPACT_PAIR_CANDIDATES=off: the force pass always walks the whole neighbour list (a check
   // that the candidates change nothing: tests/decks/test_pair_candidates.py)
@@ -476,7 +476,7 @@ __attribute__((always_inline)) inline void PairSPHImpact::force_term(ForceSide &
 // the side of atom i in the force pass, from its row
 __attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, ForceSide &side)
 {
-  const ForceRow &row = force_rows()[i];
+  const ForceRow &row = slots[i].force.row;
   side.x = points[i].x;
   side.v = row.v;
   side.A = row.A;
@@ -545,9 +545,6 @@ void PairSPHImpact::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   double **state = fix->state;
 
-  // zero the force-pass sums of owned and ghost atoms
-  const int nsum = Column::L - Column::DE_PAIR;
-  for (int i = 0; i < nall; i++) memset(&state[i][Column::DE_PAIR], 0, nsum * sizeof(double));
 
   const bool xsph = xsph_epsilon > 0.0;
   const bool symmetric = fix->has_symmetry();
@@ -569,15 +566,15 @@ void PairSPHImpact::compute(int eflag, int vflag)
     fi[0] += fr[0];
     fi[1] += fr[1];
     fi[2] += fr[2];
-    si[Column::DE_PAIR] += de;
-    si[Column::HOOP] += mirror ? mirror->sign[0] * hoop : hoop;
-    if (vsig > si[Column::VSIG]) si[Column::VSIG] = vsig;
+    si[ForceSum::DE] += de;
+    si[ForceSum::HOOP] += mirror ? mirror->sign[0] * hoop : hoop;
+    if (vsig > si[ForceSum::VSIG]) si[ForceSum::VSIG] = vsig;
     if (xsph) {
       if (mirror)
         mirror->vector(xsph_sum, xr);
       else
         for (int k = 0; k < 3; k++) xr[k] = xsph_sum[k];
-      for (int k = 0; k < 3; k++) si[Column::XSPH + k] += xr[k];
+      for (int k = 0; k < 3; k++) si[ForceSum::XSPH + k] += xr[k];
     }
   };
 
@@ -590,10 +587,10 @@ void PairSPHImpact::compute(int eflag, int vflag)
   const bool rz = fix->rz();
   double **x = atom->x;
   grow_rows(nall);
-  ForceRow *rows = force_rows();
   for (int i = 0; i < nall; i++) {
     const double *s = state[i];
-    ForceRow &row = rows[i];
+    ForceRow &row = slots[i].force.row;
+    memset(slots[i].force.sums, 0, sizeof(slots[i].force.sums));
     for (int a = 0; a < 3; a++) points[i].x[a] = x[i][a];
     const double rho_sph = rz ? s[Column::ETA] : s[Column::RHO];
     const double inv_rho2 = 1.0 / (s[Column::RHO] * rho_sph);
@@ -634,10 +631,10 @@ void PairSPHImpact::compute(int eflag, int vflag)
     // that the neighbours' sums (written in the same loop) are not i's. The additions come in the
     // same order as into the arrays, so the sums are the same.
     double fi[3] = {f[i][0], f[i][1], f[i][2]};
-    double si[Column::L];
-    for (int k = Column::DE_PAIR; k < Column::L; k++) si[k] = state[i][k];
+    double si[ForceSum::COUNT];
+    for (int k = 0; k < ForceSum::COUNT; k++) si[k] = slots[i].force.sums[k];
 
-    const bool i_near_plane = rows[i].near_plane;
+    const bool i_near_plane = slots[i].force.row.near_plane;
     if (i_near_plane) {
       // i and its own image(s): only i's side counts (the image's is its mirror)
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
@@ -677,25 +674,25 @@ void PairSPHImpact::compute(int eflag, int vflag)
       ForceSide side_j;
       force_side(j, side_j);
       force_term(side_i, side_j, p, t);
-      double *sj = state[j];
+      double *sj = slots[j].force.sums;
       for (int k = 0; k < 3; k++) {
         fi[k] += t.f[k];
         f[j][k] -= t.f[k];
       }
-      si[Column::DE_PAIR] += t.de_a;
-      sj[Column::DE_PAIR] += t.de_b;
-      si[Column::HOOP] += t.hoop_a;
-      sj[Column::HOOP] += t.hoop_b;
-      if (t.vsig > si[Column::VSIG]) si[Column::VSIG] = t.vsig;
-      if (t.vsig > sj[Column::VSIG]) sj[Column::VSIG] = t.vsig;
+      si[ForceSum::DE] += t.de_a;
+      sj[ForceSum::DE] += t.de_b;
+      si[ForceSum::HOOP] += t.hoop_a;
+      sj[ForceSum::HOOP] += t.hoop_b;
+      if (t.vsig > si[ForceSum::VSIG]) si[ForceSum::VSIG] = t.vsig;
+      if (t.vsig > sj[ForceSum::VSIG]) sj[ForceSum::VSIG] = t.vsig;
       if (xsph)
         for (int k = 0; k < 3; k++) {
-          si[Column::XSPH + k] += t.xsph_a[k];
-          sj[Column::XSPH + k] += t.xsph_b[k];
+          si[ForceSum::XSPH + k] += t.xsph_a[k];
+          sj[ForceSum::XSPH + k] += t.xsph_b[k];
         }
       if (evflag) ev_tally_xyz(i, j, nlocal, 1, 0.0, 0.0, t.f[0], t.f[1], t.f[2], t.xij[0], t.xij[1], t.xij[2]);
       // an image within the support needs both within the cutoff of a plane (SymmetryPlane::mayReach)
-      if (!(i_near_plane && rows[j].near_plane)) continue;
+      if (!(i_near_plane && slots[j].force.row.near_plane)) continue;
       // i with the image j' of j (to i), and by symmetry j with the image i' of i (the mirror of
       // what j' receives from i, to j)
       const int nimages = pair_images(side_i.x, side_j.x, rc_max, images);
@@ -710,12 +707,12 @@ void PairSPHImpact::compute(int eflag, int vflag)
       }
     }
     for (int k = 0; k < 3; k++) f[i][k] = fi[k];
-    for (int k = Column::DE_PAIR; k < Column::L; k++) state[i][k] = si[k];
+    for (int k = 0; k < ForceSum::COUNT; k++) slots[i].force.sums[k] = si[k];
   }
 
   // heating, signal velocity, the hoop sum [, XSPH] of the ghosts to their owners
-  reverse_first = Column::DE_PAIR;
-  reverse_count = 3 + (xsph ? 3 : 0);
+  reverse_gradient = false;
+  reverse_count = ForceSum::XSPH + (xsph ? 3 : 0);
   comm->reverse_comm(this);
 
   // RZ: the hoop force -sigma_thetatheta kappa/rho e_r of each owned ring and its power on v_r,
@@ -724,12 +721,13 @@ void PairSPHImpact::compute(int eflag, int vflag)
   if (rz)
     for (int i = 0; i < nlocal; i++) {
       double *s = state[i];
-      // the blended inverse radius, kept for the next step's hoop strain rate
-      const double kappa = Axisymmetric::hoopInverseRadius(s[Column::HOOP], fix->hoop_radius(i), s[Column::H]);
+      double *sums = slots[i].force.sums;
+      // the blended inverse radius, kept in the state for the next step's hoop strain rate
+      const double kappa = Axisymmetric::hoopInverseRadius(sums[ForceSum::HOOP], fix->hoop_radius(i), s[Column::H]);
       s[Column::HOOP] = kappa;
       const double sigma_tt = s[Column::S + 2] - s[Column::PRESSURE];
-      f[i][0] += rows[i].m * Axisymmetric::hoopAcceleration(sigma_tt, s[Column::RHO], kappa);
-      s[Column::DE_PAIR] +=
+      f[i][0] += slots[i].force.row.m * Axisymmetric::hoopAcceleration(sigma_tt, s[Column::RHO], kappa);
+      sums[ForceSum::DE] +=
           Axisymmetric::hoopPower(sigma_tt, s[Column::VEST], s[Column::RHO], kappa);
     }
 }
@@ -805,15 +803,15 @@ inline void PairSPHImpact::add_gradient(double *s, bool lvm, double w, double V,
       xg = xr;
     }
   }
-  s[Column::NEIGHBOURS] += 1.0;
-  if (excluded) s[Column::EXCLUDED] += 1.0;
-  for (int k = 0; k < 9; k++) s[Column::L + k] += w * vg[k];
+  s[GradientSum::NEIGHBOURS] += 1.0;
+  if (excluded) s[GradientSum::EXCLUDED] += 1.0;
+  for (int k = 0; k < 9; k++) s[GradientSum::L + k] += w * vg[k];
   // LV and M: for correction yes, and with failure for the particles that may leave out a
   // neighbour (fix sph/impact renormalises their gradient with them; GradientSide::wants_lvm)
   if (lvm)
     for (int k = 0; k < 9; k++) {
-      s[Column::LV + k] -= V * vg[k];
-      s[Column::M + k] -= V * xg[k];
+      s[GradientSum::LV + k] -= V * vg[k];
+      s[GradientSum::M + k] -= V * xg[k];
     }
 }
 
@@ -827,8 +825,6 @@ void PairSPHImpact::compute_velocity_gradient()
   const int nall = atom->nlocal + atom->nghost;
   double **state = fix->state;
 
-  const int nsum = Column::NCOLUMNS - Column::L;
-  for (int i = 0; i < nall; i++) memset(&state[i][Column::L], 0, nsum * sizeof(double));
   const FixSPHDamage *damage = fix->damage_fix();
   const bool symmetric = fix->has_symmetry();
   const double rc_max = fix->cutoff();
@@ -856,9 +852,9 @@ void PairSPHImpact::compute_velocity_gradient()
   // LV and M are the rings' cross-sections m / (2 pi r rho) (physics/axisymmetric.h)
   const bool rz = fix->rz();
   grow_rows(nall);
-  GradientRow *rows = gradient_rows();
   for (int i = 0; i < nall; i++) {
-    GradientRow &row = rows[i];
+    GradientRow &row = slots[i].gradient.row;
+    memset(slots[i].gradient.sums, 0, sizeof(slots[i].gradient.sums));
     for (int a = 0; a < 3; a++) points[i].x[a] = x[i][a];
     for (int a = 0; a < 3; a++) row.v[a] = v[i][a];
     row.m = rmass ? rmass[i] : mass[type[i]];
@@ -881,7 +877,7 @@ void PairSPHImpact::compute_velocity_gradient()
   }
 
   auto side = [&](int i) {
-    const GradientRow &row = rows[i];
+    const GradientRow &row = slots[i].gradient.row;
     GradientSide s;
     s.x = points[i].x;
     s.v = row.v;
@@ -911,31 +907,29 @@ void PairSPHImpact::compute_velocity_gradient()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    double *state_i = state[i];
     const GradientSide side_i = side(i);
     GradientTerm t;
     double xbuf[3], vbuf[3], sigma_buf[6];
 
     // i's sums in a local copy while its neighbours are summed (as in the force pass: the same
     // additions in the same order, and the compiler knows they are not a neighbour's)
-    double sums_i[Column::NCOLUMNS];
-    for (int k = Column::L; k < Column::NCOLUMNS; k++) sums_i[k] = state_i[k];
-    double *si = sums_i;
+    double si[GradientSum::COUNT];
+    for (int k = 0; k < GradientSum::COUNT; k++) si[k] = slots[i].gradient.sums[k];
 
     // RZ: the ring itself in the kernel sum of ring masses
     if (rz) {
       const double w0 = kernel.Wq(0.0, 1.0 / side_i.h);
-      si[Column::ETA] += side_i.m * w0;
-      si[Column::SHEPARD] += side_i.volume * w0;
+      si[GradientSum::ETA] += side_i.m * w0;
+      si[GradientSum::SHEPARD] += side_i.volume * w0;
     }
-    const bool i_near_plane = rows[i].near_plane;
+    const bool i_near_plane = slots[i].gradient.row.near_plane;
     if (i_near_plane) {
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
       for (int k = 0; k < nimages; k++)
         if (gradient_term(side_i, mirror(side_i, images[k], xbuf, vbuf, sigma_buf), t)) {
           add_gradient(si, side_i.wants_lvm, t.wa, t.Vb, t.vg_of_a(), t.xg, t.excluded_a, nullptr);
-          si[Column::ETA] += side_i.m * t.W;
-          si[Column::SHEPARD] += side_i.volume * t.W;
+          si[GradientSum::ETA] += side_i.m * t.W;
+          si[GradientSum::SHEPARD] += side_i.volume * t.W;
         }
     }
 
@@ -955,7 +949,7 @@ void PairSPHImpact::compute_velocity_gradient()
     for (int jj = 0; jj < jnum; jj++) {
       if (!geometry.in_support(jj)) continue;
       const int j = jlist[jj];
-      double *sj = state[j];
+      double *sj = slots[j].gradient.sums;
       PairGeometry p;
       geometry.get(jj, p);
       const GradientSide side_j = side(j);
@@ -963,26 +957,26 @@ void PairSPHImpact::compute_velocity_gradient()
       add_gradient(si, side_i.wants_lvm, t.wa, t.Vb, t.vg_of_a(), t.xg, t.excluded_a, nullptr);
       add_gradient(sj, side_j.wants_lvm, t.wb, t.Va, t.vg_of_b(), t.xg, t.excluded_b, nullptr);
       if (rz) {
-        si[Column::ETA] += side_j.m * t.W;
-        sj[Column::ETA] += side_i.m * t.W;
-        si[Column::SHEPARD] += side_j.volume * t.W;
-        sj[Column::SHEPARD] += side_i.volume * t.W;
+        si[GradientSum::ETA] += side_j.m * t.W;
+        sj[GradientSum::ETA] += side_i.m * t.W;
+        si[GradientSum::SHEPARD] += side_j.volume * t.W;
+        sj[GradientSum::SHEPARD] += side_i.volume * t.W;
       }
-      if (!(i_near_plane && rows[j].near_plane)) continue;
+      if (!(i_near_plane && slots[j].gradient.row.near_plane)) continue;
       const int nimages = pair_images(side_i.x, side_j.x, rc_max, images);
       for (int k = 0; k < nimages; k++) {
         if (!gradient_term(side_i, mirror(side_j, images[k], xbuf, vbuf, sigma_buf), t)) continue;
         add_gradient(si, side_i.wants_lvm, t.wa, t.Vb, t.vg_of_a(), t.xg, t.excluded_a, nullptr);
         add_gradient(sj, side_j.wants_lvm, t.wb, t.Va, t.vg_of_b(), t.xg, t.excluded_b, &images[k]);
         if (rz) {
-          si[Column::ETA] += side_j.m * t.W;
-          sj[Column::ETA] += side_i.m * t.W;
-          si[Column::SHEPARD] += side_j.volume * t.W;
-          sj[Column::SHEPARD] += side_i.volume * t.W;
+          si[GradientSum::ETA] += side_j.m * t.W;
+          sj[GradientSum::ETA] += side_i.m * t.W;
+          si[GradientSum::SHEPARD] += side_j.volume * t.W;
+          sj[GradientSum::SHEPARD] += side_i.volume * t.W;
         }
       }
     }
-    for (int k = Column::L; k < Column::NCOLUMNS; k++) state_i[k] = sums_i[k];
+    for (int k = 0; k < GradientSum::COUNT; k++) slots[i].gradient.sums[k] = si[k];
   }
 
   candidate_first[inum] = ncandidates;
@@ -993,9 +987,20 @@ void PairSPHImpact::compute_velocity_gradient()
 
   // L and the neighbour counts [, LV and M: all with correction yes, with failure those of the
   // particles that sum them]
-  reverse_first = Column::L;
-  reverse_count = (correction || damage) ? Column::NCOLUMNS - Column::L : Column::LV - Column::L;
+  reverse_gradient = true;
+  reverse_count = (correction || damage) ? GradientSum::COUNT : GradientSum::LV;
   comm->reverse_comm(this);
+
+  // what the state keeps of the sums of owned atoms: the neighbour count (isolated particles)
+  // and, in RZ, the kernel sums that the force pass and the state update need (sent to the
+  // ghosts with the state)
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const double *sums = slots[i].gradient.sums;
+    state[i][Column::NEIGHBOURS] = sums[GradientSum::NEIGHBOURS];
+    state[i][Column::ETA] = sums[GradientSum::ETA];
+    state[i][Column::SHEPARD] = sums[GradientSum::SHEPARD];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1023,7 +1028,7 @@ double PairSPHImpact::memory_usage()
 {
   return (double) max_first * sizeof(int) + (double) max_candidates * sizeof(int) +
       (double) max_h_listed * sizeof(double) +
-      (double) max_rows * (ROW_BYTES + sizeof(SupportPoint)) +
+      (double) max_rows * (sizeof(Slot) + sizeof(SupportPoint)) +
       (double) geometry.capacity * ListGeometry::NARRAYS * sizeof(double) +
       (double) max_selected * sizeof(int);
 }
@@ -1034,43 +1039,47 @@ double PairSPHImpact::memory_usage()
 // no correction)? Then only the particles that sum them send them.
 inline bool PairSPHImpact::reverse_lvm_by_row() const
 {
-  return reverse_first == Column::L && !correction && fix->damage_fix();
+  return reverse_gradient && !correction && fix->damage_fix();
 }
 
 // the columns an atom's ghost sends back (the owner and its ghosts have the same flags, so the
 // receiver reads what was sent)
 inline int PairSPHImpact::reverse_columns(int i, bool lvm_by_row) const
 {
-  if (!lvm_by_row || row_wants_lvm(gradient_rows()[i])) return reverse_count;
-  return Column::LV - Column::L;
+  if (!lvm_by_row || row_wants_lvm(slots[i].gradient.row)) return reverse_count;
+  return GradientSum::LV;
+}
+
+// the sums of atom i that the present reverse communication carries
+inline double *PairSPHImpact::reverse_sums(int i) const
+{
+  return reverse_gradient ? slots[i].gradient.sums : slots[i].force.sums;
 }
 
 int PairSPHImpact::pack_reverse_comm(int n, int first, double *buf)
 {
-  double **state = fix->state;
   int m = 0;
   const bool lvm_by_row = reverse_lvm_by_row();
   for (int i = first; i < first + n; i++) {
+    const double *sums = reverse_sums(i);
     const int count = reverse_columns(i, lvm_by_row);
-    for (int k = 0; k < count; k++) buf[m++] = state[i][reverse_first + k];
+    for (int k = 0; k < count; k++) buf[m++] = sums[k];
   }
   return m;
 }
 
 void PairSPHImpact::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double **state = fix->state;
   int m = 0;
   const bool lvm_by_row = reverse_lvm_by_row();
   for (int ii = 0; ii < n; ii++) {
-    double *s = state[list[ii]];
+    double *sums = reverse_sums(list[ii]);
     const int count = reverse_columns(list[ii], lvm_by_row);
     for (int k = 0; k < count; k++) {
-      const int column = reverse_first + k;
-      if (column == Column::VSIG)
-        s[column] = std::max(s[column], buf[m++]);
+      if (!reverse_gradient && k == ForceSum::VSIG)
+        sums[k] = std::max(sums[k], buf[m++]);
       else
-        s[column] += buf[m++];
+        sums[k] += buf[m++];
     }
   }
 }

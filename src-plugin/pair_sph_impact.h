@@ -29,6 +29,33 @@ namespace SPHImpact {
 class FixSPHImpact;
 class FixSPHDamage;
 
+// The sums of the velocity gradient pass for each atom (owned and ghost; the ghosts' go to their
+// owners by reverse communication), read by fix sph/impact's state update of the same step.
+namespace GradientSum {
+  enum {
+    L,                      // velocity gradient dv_a/dx_b, 9 values row-major (RZ: -sum_j m_j
+                            // v_ij (x) grad W, divided by ETA in the state update)
+    NEIGHBOURS = L + 9,     // number of neighbours within the kernel support
+    EXCLUDED,               // failed neighbours left out of LV and M
+    ETA,                    // RZ: the kernel sum of ring masses sum_j m_j W_ij (kg/m^2)
+    SHEPARD,                // RZ: sum_j A_j W_ij of the rings' cross-sections A
+    LV,                     // sum_j V_j (v_j - v_i) (x) grad W, 9 values
+    M = LV + 9,             // sum_j V_j (x_j - x_i) (x) grad W, 9 values
+    COUNT = M + 9
+  };
+}
+
+// The sums of the force pass for each atom, read by fix sph/impact until the next step's kick.
+namespace ForceSum {
+  enum {
+    DE,                     // de/dt: stress power and dissipative heating (W/kg)
+    VSIG,                   // max of the pairs' signal velocities (m/s)
+    HOOP,                   // RZ: the pairs' terms of kappa, the discrete 1/r of the hoop terms
+    XSPH,                   // XSPH velocity correction, 3 values (m/s)
+    COUNT = XSPH + 3
+  };
+}
+
 class PairSPHImpact : public LAMMPS_NS::Pair {
  public:
   PairSPHImpact(class LAMMPS_NS::LAMMPS *);
@@ -42,6 +69,12 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+
+  // the pass sums of owned atom i, for fix sph/impact: those of the velocity gradient pass
+  // (GradientSum) until the force pass, those of the force pass (ForceSum) until the next
+  // gradient pass. Both live in the pass's slot of the atom, not in the fix's state.
+  const double *gradient_sums(int i) const { return slots[i].gradient.sums; }
+  const double *force_sums(int i) const { return slots[i].force.sums; }
 
   // the material of each atom type, for fix sph/impact
   const Material &material_of_type(int itype) const { return materials[type_material[itype]]; }
@@ -64,8 +97,10 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   std::vector<Material> materials;    // the materials named in pair_coeff, in order
   std::vector<int> type_material;     // atom type -> index into materials
   FixSPHImpact *fix;
-  int reverse_first, reverse_count;   // columns the reverse communication carries
+  bool reverse_gradient;              // the reverse communication carries the gradient pass's sums
+  int reverse_count;                  // (else the force pass's): the first reverse_count of them
   int reverse_columns(int i, bool lvm_by_row) const;
+  inline double *reverse_sums(int i) const;
   bool reverse_lvm_by_row() const;
 
   // What both passes need of a pair within the kernel support.
@@ -151,10 +186,12 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
 
   // Compact copies of what each pass's neighbour loops read of each atom (owned and ghost), filled
   // at the start of the pass from the atom and fix arrays; the loops then read them instead of
-  // atom->x and the 62-column state rows. The support test, which every listed neighbour gets,
-  // reads only the atom's SupportPoint (32 bytes: two atoms per cache line); a pair within the
-  // support reads its row. The force pass's sigma/rho^2 is computed once per atom, not per pair.
-  // Both passes' rows live in one buffer: each pass refills it with its own rows.
+  // atom->x and the state rows. The support test, which every listed neighbour gets, reads only
+  // the atom's SupportPoint (32 bytes: two atoms per cache line); a pair within the support reads
+  // its row. The force pass's sigma/rho^2 is computed once per atom, not per pair. Each atom has
+  // one slot that both passes share: the pass's row and, beside it, the pass's sums (a pair
+  // within the support writes its neighbour's sums next to the row it read). The gradient pass's
+  // sums are used up by the state update before the force pass refills the slot.
   struct alignas(32) SupportPoint {
     double x[3], h;
   };
@@ -189,11 +226,20 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     double R[6];                    // artificial stress (read only where a side has tension)
   };
   static_assert(sizeof(ForceRow) == 192, "ForceRow: three cache lines");
-  static constexpr size_t ROW_BYTES = sizeof(ForceRow) > sizeof(GradientRow) ? sizeof(ForceRow)
-                                                                              : sizeof(GradientRow);
-  void *row_buffer = nullptr;       // max_rows rows of either pass
-  GradientRow *gradient_rows() const { return static_cast<GradientRow *>(row_buffer); }
-  ForceRow *force_rows() const { return static_cast<ForceRow *>(row_buffer); }
+  struct GradientSlot {
+    GradientRow row;
+    double sums[GradientSum::COUNT];
+  };
+  struct ForceSlot {
+    ForceRow row;
+    double sums[ForceSum::COUNT];
+  };
+  union alignas(32) Slot {
+    GradientSlot gradient;
+    ForceSlot force;
+  };
+  static_assert(sizeof(Slot) == 384, "Slot: six cache lines");
+  Slot *slots = nullptr;            // max_rows slots (owned and ghost atoms)
   // with failure (and no correction): only a particle that can leave out a neighbour sums LV and M
   static bool row_wants_lvm(const GradientRow &row)
   {
