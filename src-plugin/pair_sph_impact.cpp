@@ -69,7 +69,8 @@ PairSPHImpact::~PairSPHImpact()
   memory->destroy(candidate_first);
   memory->destroy(candidate_j);
   memory->destroy(h_listed);
-  memory->sfree(slots);
+  memory->sfree(row_buffer);
+  memory->destroy(pass_sums);
   memory->sfree(points);
   memory->sfree(geometry.block);
   memory->destroy(selected);
@@ -169,8 +170,10 @@ void PairSPHImpact::grow_rows(int nall)
 {
   if (nall <= max_rows) return;
   max_rows = std::max(nall, atom->nmax);
-  memory->sfree(slots);
-  slots = static_cast<Slot *>(memory->smalloc(sizeof(Slot) * max_rows, "pair:slots"));
+  memory->sfree(row_buffer);
+  row_buffer = memory->smalloc(ROW_BYTES * max_rows, "pair:rows");
+  memory->destroy(pass_sums);
+  memory->create(pass_sums, (bigint) SUMS_PER_ATOM * max_rows, "pair:pass_sums");
   memory->sfree(points);
   points = static_cast<SupportPoint *>(memory->smalloc(sizeof(SupportPoint) * max_rows, "pair:points"));
 }
@@ -476,7 +479,7 @@ __attribute__((always_inline)) inline void PairSPHImpact::force_term(ForceSide &
 // the side of atom i in the force pass, from its row
 __attribute__((always_inline)) inline void PairSPHImpact::force_side(int i, ForceSide &side)
 {
-  const ForceRow &row = slots[i].force.row;
+  const ForceRow &row = force_rows()[i];
   side.x = points[i].x;
   side.v = row.v;
   side.A = row.A;
@@ -589,8 +592,8 @@ void PairSPHImpact::compute(int eflag, int vflag)
   grow_rows(nall);
   for (int i = 0; i < nall; i++) {
     const double *s = state[i];
-    ForceRow &row = slots[i].force.row;
-    memset(slots[i].force.sums, 0, sizeof(slots[i].force.sums));
+    ForceRow &row = force_rows()[i];
+    memset(force_sums_of(i), 0, ForceSum::COUNT * sizeof(double));
     for (int a = 0; a < 3; a++) points[i].x[a] = x[i][a];
     const double rho_sph = rz ? s[Column::ETA] : s[Column::RHO];
     const double inv_rho2 = 1.0 / (s[Column::RHO] * rho_sph);
@@ -632,9 +635,9 @@ void PairSPHImpact::compute(int eflag, int vflag)
     // same order as into the arrays, so the sums are the same.
     double fi[3] = {f[i][0], f[i][1], f[i][2]};
     double si[ForceSum::COUNT];
-    for (int k = 0; k < ForceSum::COUNT; k++) si[k] = slots[i].force.sums[k];
+    for (int k = 0; k < ForceSum::COUNT; k++) si[k] = force_sums_of(i)[k];
 
-    const bool i_near_plane = slots[i].force.row.near_plane;
+    const bool i_near_plane = force_rows()[i].near_plane;
     if (i_near_plane) {
       // i and its own image(s): only i's side counts (the image's is its mirror)
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
@@ -674,7 +677,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
       ForceSide side_j;
       force_side(j, side_j);
       force_term(side_i, side_j, p, t);
-      double *sj = slots[j].force.sums;
+      double *sj = force_sums_of(j);
       for (int k = 0; k < 3; k++) {
         fi[k] += t.f[k];
         f[j][k] -= t.f[k];
@@ -692,7 +695,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
         }
       if (evflag) ev_tally_xyz(i, j, nlocal, 1, 0.0, 0.0, t.f[0], t.f[1], t.f[2], t.xij[0], t.xij[1], t.xij[2]);
       // an image within the support needs both within the cutoff of a plane (SymmetryPlane::mayReach)
-      if (!(i_near_plane && slots[j].force.row.near_plane)) continue;
+      if (!(i_near_plane && force_rows()[j].near_plane)) continue;
       // i with the image j' of j (to i), and by symmetry j with the image i' of i (the mirror of
       // what j' receives from i, to j)
       const int nimages = pair_images(side_i.x, side_j.x, rc_max, images);
@@ -707,7 +710,7 @@ void PairSPHImpact::compute(int eflag, int vflag)
       }
     }
     for (int k = 0; k < 3; k++) f[i][k] = fi[k];
-    for (int k = 0; k < ForceSum::COUNT; k++) slots[i].force.sums[k] = si[k];
+    for (int k = 0; k < ForceSum::COUNT; k++) force_sums_of(i)[k] = si[k];
   }
 
   // heating, signal velocity, the hoop sum [, XSPH] of the ghosts to their owners
@@ -721,12 +724,12 @@ void PairSPHImpact::compute(int eflag, int vflag)
   if (rz)
     for (int i = 0; i < nlocal; i++) {
       double *s = state[i];
-      double *sums = slots[i].force.sums;
+      double *sums = force_sums_of(i);
       // the blended inverse radius, kept in the state for the next step's hoop strain rate
       const double kappa = Axisymmetric::hoopInverseRadius(sums[ForceSum::HOOP], fix->hoop_radius(i), s[Column::H]);
       s[Column::HOOP] = kappa;
       const double sigma_tt = s[Column::S + 2] - s[Column::PRESSURE];
-      f[i][0] += slots[i].force.row.m * Axisymmetric::hoopAcceleration(sigma_tt, s[Column::RHO], kappa);
+      f[i][0] += force_rows()[i].m * Axisymmetric::hoopAcceleration(sigma_tt, s[Column::RHO], kappa);
       sums[ForceSum::DE] +=
           Axisymmetric::hoopPower(sigma_tt, s[Column::VEST], s[Column::RHO], kappa);
     }
@@ -853,8 +856,8 @@ void PairSPHImpact::compute_velocity_gradient()
   const bool rz = fix->rz();
   grow_rows(nall);
   for (int i = 0; i < nall; i++) {
-    GradientRow &row = slots[i].gradient.row;
-    memset(slots[i].gradient.sums, 0, sizeof(slots[i].gradient.sums));
+    GradientRow &row = gradient_rows()[i];
+    memset(gradient_sums_of(i), 0, GradientSum::COUNT * sizeof(double));
     for (int a = 0; a < 3; a++) points[i].x[a] = x[i][a];
     for (int a = 0; a < 3; a++) row.v[a] = v[i][a];
     row.m = rmass ? rmass[i] : mass[type[i]];
@@ -877,7 +880,7 @@ void PairSPHImpact::compute_velocity_gradient()
   }
 
   auto side = [&](int i) {
-    const GradientRow &row = slots[i].gradient.row;
+    const GradientRow &row = gradient_rows()[i];
     GradientSide s;
     s.x = points[i].x;
     s.v = row.v;
@@ -914,7 +917,7 @@ void PairSPHImpact::compute_velocity_gradient()
     // i's sums in a local copy while its neighbours are summed (as in the force pass: the same
     // additions in the same order, and the compiler knows they are not a neighbour's)
     double si[GradientSum::COUNT];
-    for (int k = 0; k < GradientSum::COUNT; k++) si[k] = slots[i].gradient.sums[k];
+    for (int k = 0; k < GradientSum::COUNT; k++) si[k] = gradient_sums_of(i)[k];
 
     // RZ: the ring itself in the kernel sum of ring masses
     if (rz) {
@@ -922,7 +925,7 @@ void PairSPHImpact::compute_velocity_gradient()
       si[GradientSum::ETA] += side_i.m * w0;
       si[GradientSum::SHEPARD] += side_i.volume * w0;
     }
-    const bool i_near_plane = slots[i].gradient.row.near_plane;
+    const bool i_near_plane = gradient_rows()[i].near_plane;
     if (i_near_plane) {
       const int nimages = pair_images(side_i.x, side_i.x, Kernel::support * side_i.h, images);
       for (int k = 0; k < nimages; k++)
@@ -949,7 +952,7 @@ void PairSPHImpact::compute_velocity_gradient()
     for (int jj = 0; jj < jnum; jj++) {
       if (!geometry.in_support(jj)) continue;
       const int j = jlist[jj];
-      double *sj = slots[j].gradient.sums;
+      double *sj = gradient_sums_of(j);
       PairGeometry p;
       geometry.get(jj, p);
       const GradientSide side_j = side(j);
@@ -962,7 +965,7 @@ void PairSPHImpact::compute_velocity_gradient()
         si[GradientSum::SHEPARD] += side_j.volume * t.W;
         sj[GradientSum::SHEPARD] += side_i.volume * t.W;
       }
-      if (!(i_near_plane && slots[j].gradient.row.near_plane)) continue;
+      if (!(i_near_plane && gradient_rows()[j].near_plane)) continue;
       const int nimages = pair_images(side_i.x, side_j.x, rc_max, images);
       for (int k = 0; k < nimages; k++) {
         if (!gradient_term(side_i, mirror(side_j, images[k], xbuf, vbuf, sigma_buf), t)) continue;
@@ -976,7 +979,7 @@ void PairSPHImpact::compute_velocity_gradient()
         }
       }
     }
-    for (int k = 0; k < GradientSum::COUNT; k++) slots[i].gradient.sums[k] = si[k];
+    for (int k = 0; k < GradientSum::COUNT; k++) gradient_sums_of(i)[k] = si[k];
   }
 
   candidate_first[inum] = ncandidates;
@@ -996,7 +999,7 @@ void PairSPHImpact::compute_velocity_gradient()
   // ghosts with the state)
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
-    const double *sums = slots[i].gradient.sums;
+    const double *sums = gradient_sums_of(i);
     state[i][Column::NEIGHBOURS] = sums[GradientSum::NEIGHBOURS];
     state[i][Column::ETA] = sums[GradientSum::ETA];
     state[i][Column::SHEPARD] = sums[GradientSum::SHEPARD];
@@ -1028,7 +1031,7 @@ double PairSPHImpact::memory_usage()
 {
   return (double) max_first * sizeof(int) + (double) max_candidates * sizeof(int) +
       (double) max_h_listed * sizeof(double) +
-      (double) max_rows * (sizeof(Slot) + sizeof(SupportPoint)) +
+      (double) max_rows * (ROW_BYTES + SUMS_PER_ATOM * sizeof(double) + sizeof(SupportPoint)) +
       (double) geometry.capacity * ListGeometry::NARRAYS * sizeof(double) +
       (double) max_selected * sizeof(int);
 }
@@ -1046,14 +1049,14 @@ inline bool PairSPHImpact::reverse_lvm_by_row() const
 // receiver reads what was sent)
 inline int PairSPHImpact::reverse_columns(int i, bool lvm_by_row) const
 {
-  if (!lvm_by_row || row_wants_lvm(slots[i].gradient.row)) return reverse_count;
+  if (!lvm_by_row || row_wants_lvm(gradient_rows()[i])) return reverse_count;
   return GradientSum::LV;
 }
 
 // the sums of atom i that the present reverse communication carries
 inline double *PairSPHImpact::reverse_sums(int i) const
 {
-  return reverse_gradient ? slots[i].gradient.sums : slots[i].force.sums;
+  return reverse_gradient ? gradient_sums_of(i) : force_sums_of(i);
 }
 
 int PairSPHImpact::pack_reverse_comm(int n, int first, double *buf)

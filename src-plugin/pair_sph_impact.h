@@ -20,6 +20,7 @@ PairStyle(sph/impact,SPHImpact::PairSPHImpact);
 #include "physics/sph_interaction.h"
 #include "physics/symmetry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -73,8 +74,8 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // the pass sums of owned atom i, for fix sph/impact: those of the velocity gradient pass
   // (GradientSum) until the force pass, those of the force pass (ForceSum) until the next
   // gradient pass. Both live in the pass's slot of the atom, not in the fix's state.
-  const double *gradient_sums(int i) const { return slots[i].gradient.sums; }
-  const double *force_sums(int i) const { return slots[i].force.sums; }
+  const double *gradient_sums(int i) const { return gradient_sums_of(i); }
+  const double *force_sums(int i) const { return force_sums_of(i); }
 
   // the material of each atom type, for fix sph/impact
   const Material &material_of_type(int itype) const { return materials[type_material[itype]]; }
@@ -188,10 +189,11 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // at the start of the pass from the atom and fix arrays; the loops then read them instead of
   // atom->x and the state rows. The support test, which every listed neighbour gets, reads only
   // the atom's SupportPoint (32 bytes: two atoms per cache line); a pair within the support reads
-  // its row. The force pass's sigma/rho^2 is computed once per atom, not per pair. Each atom has
-  // one slot that both passes share: the pass's row and, beside it, the pass's sums (a pair
-  // within the support writes its neighbour's sums next to the row it read). The gradient pass's
-  // sums are used up by the state update before the force pass refills the slot.
+  // its row. The force pass's sigma/rho^2 is computed once per atom, not per pair. Both passes'
+  // rows live in one buffer, and both passes' sums in another, each pass with its own row
+  // length (compact: the force pass's sums of an atom are 48 bytes): the gradient pass's sums
+  // are used up by the state update before the force pass refills the buffers. (One slot per
+  // atom holding the row and the sums side by side, 384 bytes, was 9 % slower: bench small.)
   struct alignas(32) SupportPoint {
     double x[3], h;
   };
@@ -226,20 +228,15 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
     double R[6];                    // artificial stress (read only where a side has tension)
   };
   static_assert(sizeof(ForceRow) == 192, "ForceRow: three cache lines");
-  struct GradientSlot {
-    GradientRow row;
-    double sums[GradientSum::COUNT];
-  };
-  struct ForceSlot {
-    ForceRow row;
-    double sums[ForceSum::COUNT];
-  };
-  union alignas(32) Slot {
-    GradientSlot gradient;
-    ForceSlot force;
-  };
-  static_assert(sizeof(Slot) == 384, "Slot: six cache lines");
-  Slot *slots = nullptr;            // max_rows slots (owned and ghost atoms)
+  static constexpr size_t ROW_BYTES = sizeof(ForceRow) > sizeof(GradientRow) ? sizeof(ForceRow)
+                                                                              : sizeof(GradientRow);
+  void *row_buffer = nullptr;       // max_rows rows of either pass
+  GradientRow *gradient_rows() const { return static_cast<GradientRow *>(row_buffer); }
+  ForceRow *force_rows() const { return static_cast<ForceRow *>(row_buffer); }
+  static constexpr int SUMS_PER_ATOM = std::max<int>(GradientSum::COUNT, ForceSum::COUNT);
+  double *pass_sums = nullptr;      // max_rows x SUMS_PER_ATOM: the sums of either pass
+  double *gradient_sums_of(int i) const { return pass_sums + (size_t) i * GradientSum::COUNT; }
+  double *force_sums_of(int i) const { return pass_sums + (size_t) i * ForceSum::COUNT; }
   // with failure (and no correction): only a particle that can leave out a neighbour sums LV and M
   static bool row_wants_lvm(const GradientRow &row)
   {
