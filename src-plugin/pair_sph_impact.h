@@ -193,7 +193,8 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
   // rows live in one buffer, and both passes' sums in another, each pass with its own row
   // length (compact: the force pass's sums of an atom are 48 bytes): the gradient pass's sums
   // are used up by the state update before the force pass refills the buffers. (One slot per
-  // atom holding the row and the sums side by side, 384 bytes, was 9 % slower: bench small.)
+  // atom holding the row and the sums side by side, 384 bytes, was 10-13 % slower on the
+  // bench's medium size and no faster on its small one.)
   struct alignas(32) SupportPoint {
     double x[3], h;
   };
