@@ -31,7 +31,7 @@ struct Material;
 // state proper: they migrate with atoms and are written to restart files. The others are derived
 // every step (pressure, sound speed, artificial stress) or kept from the pair style's passes
 // between steps. The sums of the passes themselves (velocity gradient, heating, signal velocity,
-// XSPH) live in the pair style's slots (PairSPHImpact::gradient_sums, force_sums).
+// XSPH) live in the pair style's buffer (PairSPHImpact::gradient_sums, force_sums).
 namespace Column {
   enum {
     RHO,             // mass density (kg/m^3)

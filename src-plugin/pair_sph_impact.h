@@ -73,7 +73,7 @@ class PairSPHImpact : public LAMMPS_NS::Pair {
 
   // the pass sums of owned atom i, for fix sph/impact: those of the velocity gradient pass
   // (GradientSum) until the force pass, those of the force pass (ForceSum) until the next
-  // gradient pass. Both live in the pass's slot of the atom, not in the fix's state.
+  // gradient pass. Both live in this style's buffer of pass sums, not in the fix's state.
   const double *gradient_sums(int i) const { return gradient_sums_of(i); }
   const double *force_sums(int i) const { return force_sums_of(i); }
 
