@@ -42,6 +42,13 @@ plate, crater-wall material can rise inside the lip), D is that of the higher on
 of the other: the ridge-to-ridge diameter is then ambiguous, and the cross-sections may take
 either ridge.
 
+No lip (`CraterResult.lipless`, a warning of `analysis crater` and `analysis all`): when the
+ridge stands less than LIP_MIN_HEIGHT_DX = 0.1 dx above z_front, no lip rises above the plate (a
+1 km/s crater at a coarse spacing: the plate dishes around a bowl without a rim), and the highest
+point beyond the bottom is the rim of the dished region, the crest of a flexural wave or the held
+edge: D is still reported, as the rule gives it, with the warning that it is not a crater's
+ridge.
+
 Cross-sections (like the study's Fig. 5): the particles of T in the slab |y - y_c| < s
 (s = dx by default) give z_top over |x - x_c| separately for x >= x_c and x <= x_c (bins of
 width w centred at k w, highest particle per bin); each half's ridge is found as above and
@@ -245,6 +252,13 @@ class CraterResult:
         return bool(self.found and self.second.found)
 
     @property
+    def lipless(self) -> bool:
+        """The highest point beyond the crater bottom is less than LIP_MIN_HEIGHT_DX spacings above
+        the original front surface: no lip stands above the plate, and the ridge-to-ridge
+        diameter is that of whatever is highest beyond the crater (module docstring, "No lip")."""
+        return bool(self.found and self.ridge_height < LIP_MIN_HEIGHT_DX * self.dx)
+
+    @property
     def ridge_at_limit(self) -> bool:
         """The ridge is in the outermost ring used: the plate may be too small for the crater."""
         return bool(self.found and self.ridge.radius >= self.r_max - 0.5 * self.ring_width)
@@ -287,6 +301,7 @@ DEPTH_NO_DAMAGE = "no_damage"            # intact-floor depth only: the dump has
 FLOOR_MIN_CELLS = 3                      # a single cell (a stray particle) never sets the floor
 FLOOR_FIRST_RING = 2                     # rings 0 and 1 (r < 1.5 w): the axial channel (docstring)
 # the axisymmetric model (docstring, "Axisymmetric model")
+LIP_MIN_HEIGHT_DX = 0.1                  # a ridge lower above z_front than this (in dx) is no lip
 RZ_RING_OFFSET = 0.5                     # ring k centred at (k + 1/2) w: on the ring columns
 RZ_FLOOR_MIN_CELLS = 1                   # one cell per ring: the ring's column is its floor
 RZ_FLOOR_FIRST_RING = 1                  # ring 0 (r < w): the column next to the axis (docstring)
@@ -609,14 +624,25 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
 
 
 def ridge_warning(case: Case, result: CraterResult) -> str | None:
-    """The warning for a crater with two ridges (CraterResult.ridge_ambiguous), else None."""
-    if not result.ridge_ambiguous:
-        return None
+    """The warning for a crater with two ridges (CraterResult.ridge_ambiguous) or without a lip
+    (CraterResult.lipless), else None."""
     mm = 1e3
-    return (f"{case.dump}: the front crater has two ridges: ridge to ridge {result.diameter * mm:.3g} "
+    warnings = []
+    if result.ridge_ambiguous:
+        warnings.append(
+            f"{case.dump}: the front crater has two ridges: ridge to ridge {result.diameter * mm:.3g} "
             f"mm at the higher one, {2 * result.second.radius * mm:.3g} mm at the other "
             f"(crater_second_ridge_diameter_mm; x-z section {result.diameter_x * mm:.3g} mm): the "
             "crater diameter depends on which ridge is taken")
+    if result.lipless:
+        warnings.append(
+            f"{case.dump}: the front crater has no lip: the highest point of the plate beyond the "
+            f"crater is {result.ridge_height * mm:.3g} mm from the original front surface, less "
+            f"than {LIP_MIN_HEIGHT_DX:g} spacing above it, so crater_diameter_mm "
+            f"({result.diameter * mm:.3g} mm) is the diameter of that point, which may be a lip "
+            "flattened to the surface but also the rim of a dished plate, the crest of a flexural "
+            "wave or the held edge; a finer spacing resolves the lip, if there is one")
+    return "; ".join(warnings) if warnings else None
 
 
 def plot_crater(case: Case, result: CraterResult, path: str | Path, slab: float | None = None) -> Path:

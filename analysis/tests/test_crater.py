@@ -195,3 +195,23 @@ def test_crater_plot_title_fits_the_figure(tmp_path, monkeypatch):
     assert "hole" in title.get_text()
     box = title.get_window_extent(renderer)
     assert box.x0 >= frame.x0 and box.x1 <= frame.x1, (box, frame)
+
+
+def test_a_bowl_without_a_lip_is_flagged_and_a_crater_with_one_is_not(tmp_path):
+    """A bowl machined into a flat plate with no rim above it: the highest point beyond the bottom
+    is the flat surface itself (0 above it), so the ridge-to-ridge diameter is that of the plate
+    around the bowl, and the warning says so; the same bowl with a 0.5 mm rim is not flagged."""
+    from analysis.crater import ridge_warning
+    x, y, z = lattice_plate()
+    r = np.hypot(x, y)
+    bowl = (r < 1.0e-3) & (z > -DX - 0.45e-3 * (1 - r ** 2 / 1.0e-3 ** 2))
+    bare = _case(tmp_path, particles(x[~bowl], y[~bowl], z[~bowl]), "dump.bare")
+    result = measure_crater(bare)
+    assert result.found and result.ridge_height == pytest.approx(0.0, abs=1e-12)
+    assert result.lipless
+    warning = ridge_warning(bare, result)
+    assert warning is not None and "the front crater has no lip" in warning
+    rimmed = _case(tmp_path, crater_plate(1.27e-3), "dump.rimmed")
+    result = measure_crater(rimmed)
+    assert result.found and not result.lipless
+    assert ridge_warning(rimmed, result) is None
