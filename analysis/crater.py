@@ -45,9 +45,9 @@ either ridge.
 No lip (`CraterResult.lipless`, a warning of `analysis crater` and `analysis all`): when the
 ridge stands less than LIP_MIN_HEIGHT_DX = 0.1 dx above z_front, no lip rises above the plate (a
 1 km/s crater at a coarse spacing: the plate dishes around a bowl without a rim), and the highest
-point beyond the bottom is the rim of the dished region, the crest of a flexural wave or the held
-edge: D is still reported, as the rule gives it, with the warning that it is not a crater's
-ridge.
+point beyond the bottom may be a lip flattened to the surface but also the rim of the dished
+region, the crest of a flexural wave or the held edge: D is still reported, as the rule gives it,
+with the warning that it may not be a crater's ridge.
 
 Cross-sections (like the study's Fig. 5): the particles of T in the slab |y - y_c| < s
 (s = dx by default) give z_top over |x - x_c| separately for x >= x_c and x <= x_c (bins of
@@ -256,7 +256,8 @@ class CraterResult:
         """The highest point beyond the crater bottom is less than LIP_MIN_HEIGHT_DX spacings above
         the original front surface: no lip stands above the plate, and the ridge-to-ridge
         diameter is that of whatever is highest beyond the crater (module docstring, "No lip")."""
-        return bool(self.found and self.ridge_height < LIP_MIN_HEIGHT_DX * self.dx)
+        return bool(self.found and math.isfinite(self.diameter)
+                    and self.ridge_height < LIP_MIN_HEIGHT_DX * self.dx)
 
     @property
     def ridge_at_limit(self) -> bool:
@@ -300,8 +301,8 @@ DEPTH_NO_FLOOR = "no_floor"              # no ring has FLOOR_MIN_CELLS cells of 
 DEPTH_NO_DAMAGE = "no_damage"            # intact-floor depth only: the dump has no damage D
 FLOOR_MIN_CELLS = 3                      # a single cell (a stray particle) never sets the floor
 FLOOR_FIRST_RING = 2                     # rings 0 and 1 (r < 1.5 w): the axial channel (docstring)
-# the axisymmetric model (docstring, "Axisymmetric model")
 LIP_MIN_HEIGHT_DX = 0.1                  # a ridge lower above z_front than this (in dx) is no lip
+# the axisymmetric model (docstring, "Axisymmetric model")
 RZ_RING_OFFSET = 0.5                     # ring k centred at (k + 1/2) w: on the ring columns
 RZ_FLOOR_MIN_CELLS = 1                   # one cell per ring: the ring's column is its floor
 RZ_FLOOR_FIRST_RING = 1                  # ring 0 (r < w): the column next to the axis (docstring)
