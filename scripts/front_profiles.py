@@ -112,8 +112,7 @@ def main(argv: list[str] | None = None) -> int:
         ax.set_xlabel("r (mm)")
         ax.set_ylabel("height above the front surface (mm)")
         first = measured[0][1]
-        ax.set_title(f"{first.label}: top of the plate body at {first.frame.time * 1e6:.3g} us",
-                     fontsize=10)
+        ax.set_title(f"top of the plate body at {first.frame.time * 1e6:.3g} us", fontsize=10)
         ax.legend()
         fig.tight_layout()
         fig.savefig(args.png, dpi=120)
