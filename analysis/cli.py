@@ -410,13 +410,8 @@ def _frame_index(args) -> int:
         return args.frame
     if args.frame != -1:
         raise ValueError(f"--frame {args.frame} and --at {args.at:g}: give one of them")
-    from analysis.case import find_case_files, parse_log
-    from analysis.readout import frame_at_time, frame_times
-    dump, log = find_case_files(args.case)
-    dump, log = Path(args.dump or dump), args.log or log
-    times = frame_times(dump, parse_log(log) if log else None)
-    # counted from the end, which the dump reader finds without reading the frames before it
-    return frame_at_time(times, args.at) - len(times)
+    from analysis.readout import case_frame_at_time
+    return case_frame_at_time(args.case, args.at, dump=args.dump, log=args.log)
 
 
 def _load(args):

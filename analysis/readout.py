@@ -132,6 +132,20 @@ def frame_at_time(times: list[tuple[int, float | None]], time_us: float,
                          f"expected a time within {tolerance:.0%} of a frame")
     return index
 
+    return index
+
+
+def case_frame_at_time(path: str | Path, time_us: float, dump: str | Path | None = None,
+                       log: str | Path | None = None) -> int:
+    """The frame of a case (folder or dump) nearest time_us, as load_case's `index` counted from
+    the end (the dump reader finds such a frame without reading the frames before it); the error
+    of frame_at_time when no frame lies within 2 % of the time."""
+    from analysis.case import find_case_files, parse_log
+    found_dump, found_log = find_case_files(path)
+    dump, log = Path(dump or found_dump), log or found_log
+    times = frame_times(dump, parse_log(log) if log else None)
+    return frame_at_time(times, time_us) - len(times)
+
 
 def frame_answers(case: Case, crater_options: dict | None = None) -> dict[str, float | None]:
     """The read-out quantities of one loaded frame."""

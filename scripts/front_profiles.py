@@ -26,9 +26,9 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from analysis.case import find_case_files, load_case, parse_log  # noqa: E402
+from analysis.case import load_case  # noqa: E402
 from analysis.crater import measure_crater  # noqa: E402
-from analysis.readout import frame_at_time, frame_times  # noqa: E402
+from analysis.readout import case_frame_at_time  # noqa: E402
 
 # a ring belongs to the lip when its top is this many spacings above the original front surface
 LIP_THRESHOLD_DX = 0.1
@@ -71,10 +71,8 @@ def main(argv: list[str] | None = None) -> int:
         index = -1
         if args.at is not None:
             # as `python3 -m analysis crater --at`: the frame nearest the time, an error beyond 2 %
-            dump, log = find_case_files(folder)
-            times = frame_times(dump, parse_log(log) if log else None)
             try:
-                index = frame_at_time(times, args.at)
+                index = case_frame_at_time(folder, args.at)
             except ValueError as err:
                 print(f"front_profiles: {folder}: {err}", file=sys.stderr)
                 return 2
