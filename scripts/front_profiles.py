@@ -2,7 +2,7 @@
 """The front profiles of one case at several spacings: where the crater's ridge (its lip) is.
 
     /usr/bin/python3 scripts/front_profiles.py <case folder> [<case folder> ...] [--at US]
-        [--png profiles.png] [--bins 0.8:2.6:0.1]
+        [--png profiles.png] [--bins 0.8:2.6:0.1] [--sections sections.png --times 2,6]
 
 For each case folder (a run of examples/impact/in.impact), the frame at --at (default: the last)
 is measured as `python3 -m analysis crater` measures it (analysis.crater.measure_crater: the
@@ -14,6 +14,13 @@ front profile z_top(r) of the plate body, the ridge, the hole) and printed as
   - the profiles on a common radial grid (--bins lo:hi:step in mm; the highest ring top in each
     bin, in um above the original surface), so that spacings can be set side by side;
 and, with --png, drawn over each other.
+
+With --sections, the particles themselves at each of --times (us): a Markdown table of the lip's
+particles (plate material of the target body more than a tenth of a spacing above the original
+front surface, outside the hole and inside the --bins range: how many, how far out and how high they reach, how many are
+damaged, D > 0, and how many failed, D = 1, by fix sph/damage's damage column), and a figure,
+one row per time and one column per case, of the plate particles near the lip in the r-z plane
+coloured by D: whether the lip is material that failed or material that flowed.
 """
 from __future__ import annotations
 
@@ -48,6 +55,24 @@ def lip_extent(r: np.ndarray, height: np.ndarray, ridge_radius: float, dx: float
     return float(r[lo]), float(r[hi]), hi - lo + 1
 
 
+def lip_particles(r: np.ndarray, height: np.ndarray, damage: np.ndarray | None, dx: float,
+                  r_hole: float, r_max: float) -> dict[str, float]:
+    """The particles of the lip: higher than LIP_THRESHOLD_DX spacings above the original front
+    surface, farther from the axis than the hole's edge and nearer than r_max (the far plate's
+    flexure is no lip); how many, their outermost radius and highest point, and how many of them
+    are damaged (D > 0) and failed (D >= 1)."""
+    lip = (height > LIP_THRESHOLD_DX * dx) & (r > r_hole) & (r < r_max)
+    count = int(lip.sum())
+    damaged = failed = float("nan")
+    if damage is not None:
+        damaged = int((damage[lip] > 0.0).sum())
+        failed = int((damage[lip] >= 1.0).sum())
+    return {"count": count,
+            "r_max": float(r[lip].max()) if count else float("nan"),
+            "height_max": float(height[lip].max()) if count else float("nan"),
+            "damaged": damaged, "failed": failed}
+
+
 def binned(r: np.ndarray, height: np.ndarray, edges: np.ndarray) -> list[float]:
     values = []
     for lo, hi in zip(edges[:-1], edges[1:]):
@@ -62,6 +87,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--at", type=float, default=None, help="simulated time, us (default: last frame)")
     parser.add_argument("--png", type=Path, default=None, help="draw the profiles into this file")
     parser.add_argument("--bins", default="0.8:2.6:0.1", help="radial grid lo:hi:step, mm")
+    parser.add_argument("--sections", type=Path, default=None,
+                        help="draw the plate particles near the lip, coloured by damage, into this file")
+    parser.add_argument("--times", default="2,6",
+                        help="simulated times of --sections, us, comma-separated (default 2,6)")
     args = parser.parse_args(argv)
     lo, hi, step = (float(v) for v in args.bins.split(":"))
     edges = np.arange(lo, hi + 0.5 * step, step) * 1e-3
@@ -115,6 +144,57 @@ def main(argv: list[str] | None = None) -> int:
         fig.tight_layout()
         fig.savefig(args.png, dpi=120)
         print(f"\nwrote {args.png}")
+    if args.sections:
+        return draw_sections(args.cases, [float(t) for t in args.times.split(",")], lo, hi,
+                             args.sections)
+    return 0
+
+
+def draw_sections(folders: list[Path], times: list[float], r_lo: float, r_hi: float,
+                  path: Path) -> int:
+    """The table of the lip's particles and the figure of --sections (r_lo, r_hi in mm)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(times), len(folders), figsize=(3.2 * len(folders), 2.2 * len(times)),
+                             squeeze=False, sharex=True, sharey=True)
+    print("\n| case | dx (mm) | t (us) | lip particles | outermost r (mm) | highest (mm) | damaged (D > 0) | failed (D = 1) |")
+    print("|---|---|---|---|---|---|---|---|")
+    image = None
+    for row, t in enumerate(times):
+        for col, folder in enumerate(folders):
+            try:
+                index = case_frame_at_time(folder, t)
+            except ValueError as err:
+                print(f"front_profiles: {folder}: {err}", file=sys.stderr)
+                return 2
+            case = load_case(folder, index=index)
+            result = measure_crater(case)
+            plate = case.target_mask("plate")
+            r = np.hypot(case.frame["x"] - case.geometry.axis[0], case.frame["y"] - case.geometry.axis[1])[plate]
+            height = case.frame["z"][plate] - result.z_front
+            damage = case.damage
+            damage = damage[plate] if damage is not None else None
+            lip = lip_particles(r, height, damage, result.dx, 0.5 * result.hole_diameter,
+                                r_hi * 1e-3)
+            print(f"| {folder.name} | {result.dx * 1e3:.4g} | {case.frame.time * 1e6:.3g} | "
+                  f"{lip['count']} | {lip['r_max'] * 1e3:.3g} | {lip['height_max'] * 1e3:.3g} | "
+                  f"{lip['damaged']} | {lip['failed']} |")
+            near = (r > r_lo * 1e-3) & (r < r_hi * 1e-3) & (height > -0.5e-3)
+            ax = axes[row][col]
+            colour = damage[near] if damage is not None else "k"
+            image = ax.scatter(r[near] * 1e3, height[near] * 1e3, c=colour, s=2, cmap="viridis",
+                               vmin=0.0, vmax=1.0)
+            ax.set_aspect("equal")
+            ax.set_title(f"dx {result.dx * 1e3:.4g} mm, {case.frame.time * 1e6:.3g} us", fontsize=8)
+            if row == len(times) - 1:
+                ax.set_xlabel("r (mm)")
+            if col == 0:
+                ax.set_ylabel("z above the front (mm)")
+    if image is not None:
+        fig.colorbar(image, ax=axes, label="damage D", shrink=0.8)
+    fig.savefig(path, dpi=110)
+    print(f"\nwrote {path}")
     return 0
 
 

@@ -37,3 +37,24 @@ def test_binned_takes_the_highest_top_in_each_bin():
     values = front_profiles.binned(r, height, edges)
     assert values[:2] == [1.0, 3.0]
     assert math.isnan(values[2]) and math.isnan(values[3])
+
+
+def test_lip_particles_are_above_the_surface_between_the_hole_and_the_limit():
+    # (r, height) in spacings: two lip particles, one failed, one damaged; one in the hole, one
+    # below the threshold, one beyond the radial limit (the far plate's flexure)
+    r = np.array([0.5, 2.0, 2.5, 3.0, 9.0]) * DX
+    height = np.array([3.0, 2.0, 4.0, 0.05, 0.5]) * DX
+    damage = np.array([1.0, 1.0, 0.3, 0.0, 0.0])
+    lip = front_profiles.lip_particles(r, height, damage, DX, r_hole=1.0 * DX, r_max=5.0 * DX)
+    assert lip["count"] == 2
+    assert lip["r_max"] == r[2] and lip["height_max"] == height[2]
+    assert lip["damaged"] == 2 and lip["failed"] == 1
+
+
+def test_lip_particles_without_a_damage_column_or_a_lip():
+    r = np.array([2.0, 3.0]) * DX
+    height = np.array([-1.0, 0.0]) * DX
+    lip = front_profiles.lip_particles(r, height, None, DX, r_hole=0.0, r_max=5.0 * DX)
+    assert lip["count"] == 0
+    assert math.isnan(lip["r_max"]) and math.isnan(lip["height_max"])
+    assert math.isnan(lip["damaged"]) and math.isnan(lip["failed"])
