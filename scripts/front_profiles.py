@@ -153,16 +153,13 @@ def main(argv: list[str] | None = None) -> int:
 def draw_sections(folders: list[Path], times: list[float], r_lo: float, r_hi: float,
                   path: Path) -> int:
     """The table of the lip's particles and the figure of --sections (r_lo, r_hi in mm)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(len(times), len(folders), figsize=(3.2 * len(folders), 2.2 * len(times)),
-                             squeeze=False, sharex=True, sharey=True)
+    from analysis.plotting import section_grid
     print("\n| case | dx (mm) | t (us) | lip particles | outermost r (mm) | highest (mm) | damaged (D > 0) | failed (D = 1) |")
     print("|---|---|---|---|---|---|---|---|")
-    image = None
-    for row, t in enumerate(times):
-        for col, folder in enumerate(folders):
+    panels = []
+    for t in times:
+        row = []
+        for folder in folders:
             try:
                 index = case_frame_at_time(folder, t)
             except ValueError as err:
@@ -181,19 +178,11 @@ def draw_sections(folders: list[Path], times: list[float], r_lo: float, r_hi: fl
                   f"{lip['count']} | {lip['r_max'] * 1e3:.3g} | {lip['height_max'] * 1e3:.3g} | "
                   f"{lip['damaged']} | {lip['failed']} |")
             near = (r > r_lo * 1e-3) & (r < r_hi * 1e-3) & (height > -0.5e-3)
-            ax = axes[row][col]
-            colour = damage[near] if damage is not None else "k"
-            image = ax.scatter(r[near] * 1e3, height[near] * 1e3, c=colour, s=2, cmap="viridis",
-                               vmin=0.0, vmax=1.0)
-            ax.set_aspect("equal")
-            ax.set_title(f"dx {result.dx * 1e3:.4g} mm, {case.frame.time * 1e6:.3g} us", fontsize=8)
-            if row == len(times) - 1:
-                ax.set_xlabel("r (mm)")
-            if col == 0:
-                ax.set_ylabel("z above the front (mm)")
-    if image is not None:
-        fig.colorbar(image, ax=axes, label="damage D", shrink=0.8)
-    fig.savefig(path, dpi=110)
+            row.append({"title": f"dx {result.dx * 1e3:.4g} mm, {case.frame.time * 1e6:.3g} us",
+                        "x": r[near] * 1e3, "y": height[near] * 1e3,
+                        "c": damage[near] if damage is not None else np.zeros(int(near.sum()))})
+        panels.append(row)
+    section_grid(panels, path, "damage D", 0.0, 1.0, ylabel="z above the front (mm)")
     print(f"\nwrote {path}")
     return 0
 
