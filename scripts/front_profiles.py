@@ -17,10 +17,11 @@ and, with --png, drawn over each other.
 
 With --sections, the particles themselves at each of --times (us): a Markdown table of the lip's
 particles (plate material of the target body more than a tenth of a spacing above the original
-front surface, outside the hole and inside the --bins range: how many, how far out and how high they reach, how many are
-damaged, D > 0, and how many failed, D = 1, by fix sph/damage's damage column), and a figure,
-one row per time and one column per case, of the plate particles near the lip in the r-z plane
-coloured by D: whether the lip is material that failed or material that flowed.
+front surface, outside the hole and inside the --bins range: how many, how far out and how high
+they reach, how many are damaged, D > 0, and how many failed, D = 1, by fix sph/damage's damage
+column), and a figure, one row per time and one column per case, of the plate particles in the
+--bins range from 0.5 mm below the front surface up, in the r-z plane, coloured by D: whether
+the lip is material that failed or material that flowed.
 """
 from __future__ import annotations
 
