@@ -24,12 +24,14 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from analysis.answers import answer  # noqa: E402
 from analysis.case import AnalysisError, load_case  # noqa: E402
 from analysis.crater import measure_crater  # noqa: E402
 from analysis.ejecta import ejecta_masses  # noqa: E402
 from analysis.readout import case_frame_at_time  # noqa: E402
 
 CLASSES = (0, 1, 2, 3)
+MASSES_AND_HOLE = ("hole_diameter_mm", "front_ejecta_mass_mg", "rear_ejecta_mass_mg", "lodged_mass_mg")
 
 
 def window_mask(r: np.ndarray, z: np.ndarray, window: tuple[float, float, float, float]) -> np.ndarray:
@@ -61,9 +63,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"rz_sections: {err}", file=sys.stderr)
         return 2
 
-    print("| case | t (us) | hole (mm) | front ejecta (mg) | rear ejecta (mg) | lodged (mg) | "
-          "in the window: body / front / rear / lodged particles |")
-    print("|---|---|---|---|---|---|---|")
+    columns = [answer(key).title("column") for key in MASSES_AND_HOLE]
+    print("| case | t (us) | " + " | ".join(columns)
+          + " | in the window: body / front / rear / lodged particles |")
+    print("|---|---|" + "---|" * (len(columns) + 1))
     panels = []
     for t in times:
         row = []

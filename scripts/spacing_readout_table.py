@@ -22,10 +22,13 @@ import re
 import sys
 from pathlib import Path
 
-ANSWERS = [("crater_diameter_mm", "crater (mm)"), ("hole_diameter_mm", "hole (mm)"),
-           ("crater_depth_mm", "depth (mm)"), ("front_ejecta_mass_mg", "front ejecta (mg)"),
-           ("rear_ejecta_mass_mg", "rear ejecta (mg)"),
-           ("rear_fast_ejecta_mass_mg", "rear, > 0.1 km/s (mg)"), ("lodged_mass_mg", "lodged (mg)")]
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+from analysis.answers import answer  # noqa: E402
+
+ANSWERS = [(key, answer(key).title("column")) for key in (
+    "crater_diameter_mm", "hole_diameter_mm", "crater_depth_mm", "front_ejecta_mass_mg",
+    "rear_ejecta_mass_mg", "rear_fast_ejecta_mass_mg", "lodged_mass_mg")]
 CASE = re.compile(r"v([0-9.]+)_t([0-9.]+)")
 
 
