@@ -132,8 +132,6 @@ def frame_at_time(times: list[tuple[int, float | None]], time_us: float,
                          f"expected a time within {tolerance:.0%} of a frame")
     return index
 
-    return index
-
 
 def case_frame_at_time(path: str | Path, time_us: float, dump: str | Path | None = None,
                        log: str | Path | None = None) -> int:

@@ -25,6 +25,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 from analysis.answers import answer  # noqa: E402
+from analysis.table import format_value  # noqa: E402
+from analysis.uncertainty import _case_key  # noqa: E402
 
 ANSWERS = [(key, answer(key).title("column")) for key in (
     "crater_diameter_mm", "hole_diameter_mm", "crater_depth_mm", "front_ejecta_mass_mg",
@@ -47,12 +49,8 @@ def read_out(folder: Path, cap: float) -> tuple[dict, str]:
     return last, "cap" if last.get("time_us", 0.0) >= 0.98 * cap else "stopped"
 
 
-def number(value) -> str:
-    return "-" if value is None or value != value else f"{value:.3g}"
-
-
 def cell(coarse, fine) -> str:
-    text = f"{number(coarse)} -> {number(fine)}"
+    text = f"{format_value(coarse, 3)} -> {format_value(fine, 3)}"
     if coarse and fine and coarse == coarse and fine == fine:
         text += f" ({(fine - coarse) / coarse * 100:+.0f} %)"
     return text
@@ -62,14 +60,14 @@ def table(coarse_root: Path, fine_root: Path, suffix: str, cap: float) -> list[s
     head = ["case", "t (us)", "perforated"] + [title for _, title in ANSWERS]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     cases = sorted((f for f in coarse_root.iterdir() if f.is_dir() and CASE.fullmatch(f.name)),
-                   key=lambda f: (float(CASE.fullmatch(f.name)[2]), float(CASE.fullmatch(f.name)[1])))
+                   key=lambda f: _case_key(f.name))
     for folder in cases:
         fine_folder = fine_root / (folder.name + suffix)
         if not fine_folder.is_dir():
             continue
         (a, verdict_a), (b, verdict_b) = read_out(folder, cap), read_out(fine_folder, cap)
-        times = (f"{number(a.get('time_us'))} ({verdict_a}) -> "
-                 f"{number(b.get('time_us'))} ({verdict_b})")
+        times = (f"{format_value(a.get('time_us'), 3)} ({verdict_a}) -> "
+                 f"{format_value(b.get('time_us'), 3)} ({verdict_b})")
         perforated = "/".join("yes" if x.get("perforated") else "no" for x in (a, b))
         cells = [folder.name, times, perforated] + [cell(a.get(k), b.get(k)) for k, _ in ANSWERS]
         lines.append("| " + " | ".join(cells) + " |")
