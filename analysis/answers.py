@@ -62,6 +62,8 @@ _ALL = (
     Answer("thickness_mm", "plate thickness", "mm"),
     Answer("time_us", "simulated time", "us"),
     Answer("crater_diameter_mm", "front crater diameter", "mm", column="crater"),
+    Answer("crater_surface_diameter_mm", "front crater diameter at the original surface", "mm",
+           row="crater diameter at the surface", column="crater at surface"),
     Answer("crater_diameter_x_mm", "front crater diameter, x-z section", "mm"),
     Answer("crater_diameter_y_mm", "front crater diameter, y-z section", "mm"),
     Answer("crater_second_ridge_diameter_mm", "second ridge diameter", "mm"),
@@ -131,7 +133,8 @@ RZ_VS_3D = _group("crater_diameter_mm", "crater_second_ridge_diameter_mm", "hole
                   "crater_depth_mm", "crater_intact_depth_mm", "front_ejecta_mass_mg",
                   "rear_ejecta_mass_mg", "front_fast_ejecta_mass_mg", "rear_fast_ejecta_mass_mg",
                   "rear_leading_edge_velocity_km_s", "rear_mean_axial_velocity_km_s")
-MATRIX = _group("time_us", "crater_diameter_mm", "crater_diameter_x_mm", "crater_diameter_y_mm",
+MATRIX = _group("time_us", "crater_diameter_mm", "crater_surface_diameter_mm",
+                "crater_diameter_x_mm", "crater_diameter_y_mm",
                 "crater_second_ridge_diameter_mm", "crater_depth_mm", "crater_depth_status",
                 "crater_intact_depth_mm", "perforated", "hole_diameter_mm",
                 "rear_crater_diameter_mm", "rear_bulge_height_mm", "rear_bulge_radius_mm",

@@ -33,6 +33,21 @@ with ridge height h_ridge = z_top(r_ridge ring) - z_front and profile depth
 d_p = z_front - z_top(r_{k_b}) (infinite through a hole). A crater is found when d_p >= dx/2;
 otherwise D is NaN. d_p only decides that; the crater depth is the one below.
 
+Surface-level diameter (`surface_crossing`, crater_surface_diameter_mm): the diameter of the
+crater at the original front surface, where the cratering literature measures it (depth over
+diameter 0.5-0.6 for aluminium: doc/validation.md):
+
+    D_s = 2 r_s,   r_s = the radius where z_top first reaches z_front going out from the bottom,
+
+searched over the rings k_b < k <= k_ridge and interpolated linearly between the last ring below
+z_front and the first at or above it, r_s = r_{k-1} + w (z_front - z[k-1]) / (z[k] - z[k-1]);
+when the ring inside is undefined (the hole), r_s = r_k - w/2, the ring's inner edge. NaN when no
+crater is found or no ring up to the ridge reaches z_front (a dished plate whose rim stays below
+the original surface). Why a second diameter: the ridge stands on the lip, a sheet of the crater
+wall a few spacings thick that the impact throws outwards and folds back on the face; its reach
+grows at every halving of the spacing (doc/results_fracture.md), and with it the ridge-to-ridge
+diameter, while the wall where it crosses the original surface is set by the flow of the bulk.
+
 Second ridge (`second_ridge`, reported as `crater_ridge_ambiguous` and
 `crater_second_ridge_diameter_mm`): the highest ring m beyond the bottom, outside the ridge's own
 rings, that is a local maximum of z_top (not below either defined neighbour), stands at least
@@ -216,6 +231,7 @@ class CraterResult:
     ridge: Ridge
     found: bool
     diameter: float                 # D = 2 r_ridge (m), NaN if no crater
+    surface_diameter: float         # D_s = 2 r_s at the original front surface (m), or NaN
     profile_depth: float            # z_front - z_top(r_kb) (m), inf through a hole: decides found
     depth: float                    # front crater depth z_front - z_floor (m), NaN unless measured
     depth_status: str               # DEPTH_MEASURED, DEPTH_PERFORATED, ... (why depth is NaN)
@@ -268,6 +284,7 @@ class CraterResult:
         mm = 1e3
         return {"crater_found": self.found,
                 "crater_diameter_mm": self.diameter * mm,
+                "crater_surface_diameter_mm": _defined(self.surface_diameter * mm),
                 "crater_diameter_x_mm": self.diameter_x * mm,
                 "crater_diameter_y_mm": self.diameter_y * mm,
                 "crater_depth_mm": _defined(self.depth * mm),
@@ -397,6 +414,25 @@ def _ridge_radius(profile: Profile, z: np.ndarray, k: int, end: int) -> float:
             shift = (z[k - 1] - z[k + 1]) / (2 * curvature)
             radius += (profile.r[1] - profile.r[0]) * float(np.clip(shift, -0.5, 0.5))
     return radius
+
+
+def surface_crossing(profile: Profile, ridge: Ridge, z_front: float) -> float:
+    """r_s: the radius where the profile first reaches z_front going out from the crater bottom,
+    up to the ridge ring (module docstring, "Surface-level diameter"); NaN when it does not."""
+    if not ridge.found:
+        return math.nan
+    z, r = profile.z, profile.r
+    width = float(r[1] - r[0])
+    bottom = int(np.argmin(np.abs(r - ridge.bottom_radius)))
+    top = int(np.argmin(np.abs(r - ridge.radius)))
+    for k in range(bottom + 1, top + 1):
+        if not (np.isfinite(z[k]) and z[k] >= z_front):
+            continue
+        inside = z[k - 1]
+        if np.isfinite(inside):
+            return float(r[k - 1] + width * (z_front - inside) / (z[k] - inside))
+        return float(r[k] - 0.5 * width)
+    return math.nan
 
 
 def second_ridge(profile: Profile, ridge: Ridge, z_front: float, dx: float) -> Ridge:
@@ -546,13 +582,15 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     profile_depth = g.z_front - ridge.bottom if ridge.found else math.nan
     found = ridge.found and profile_depth >= 0.5 * dx
     diameter = 2 * ridge.radius if found else math.nan
+    surface_diameter = 2 * surface_crossing(front, ridge, g.z_front) if found else math.nan
     angle = oblique_angle(case)
     if angle:
         # an oblique crater is not round: the mean ridge radius over the sectors around the
         # impact axis is no diameter of it; its axes are the sections' (x downrange, y across)
-        diameter = math.nan
+        diameter = surface_diameter = math.nan
         note = (f"{case.dump}: oblique impact (angle {angle:g} degrees): no crater_diameter_mm "
-                f"(the crater is not round; its axes are crater_diameter_x_mm, downrange, and "
+                f"or crater_surface_diameter_mm (the crater is not round; its axes are "
+                f"crater_diameter_x_mm, downrange, and "
                 f"crater_diameter_y_mm, across); crater_depth_mm is the floor around the impact "
                 f"axis, not the crater's deepest point downrange (crater_max_depth_mm is the "
                 f"deepest floor); hole_diameter_mm is twice the "
@@ -611,7 +649,8 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     bulge_diameter = math.nan if perforated else 2 * bulge_edge_radius(rear, g.z_rear, dx, run_end)
     return CraterResult(
         dx=dx, z_front=g.z_front, z_rear=g.z_rear, ring_width=w, sectors=sectors, front=front,
-        rear=rear, ridge=ridge, found=found, diameter=diameter, profile_depth=profile_depth,
+        rear=rear, ridge=ridge, found=found, diameter=diameter,
+        surface_diameter=surface_diameter, profile_depth=profile_depth,
         depth=depth, depth_status=depth_status, floor=floor, floor_z=floor_z,
         floor_radius=floor_radius,
         ridge_height=(ridge.height - g.z_front) if ridge.found else math.nan,

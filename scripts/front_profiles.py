@@ -7,8 +7,8 @@
 For each case folder (a run of examples/impact/in.impact), the frame at --at (default: the last)
 is measured as `python3 -m analysis crater` measures it (analysis.crater.measure_crater: the
 front profile z_top(r) of the plate body, the ridge, the hole) and printed as
-  - a Markdown table of the lip: spacing, hole diameter, ridge radius and height above the
-    original front surface, and the lip's extent: the rings around the ridge, contiguous with it,
+  - a Markdown table of the lip: spacing, hole diameter, the crater's ridge-to-ridge and
+    surface-level diameters, the ridge's radius and height above the original front surface, and the lip's extent: the rings around the ridge, contiguous with it,
     whose top is more than a tenth of a spacing above the original surface (the far plate moves
     by elastic waves and its deflection, which are not the lip);
   - the profiles on a common radial grid (--bins lo:hi:step in mm; the highest ring top in each
@@ -34,6 +34,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from analysis.answers import answer  # noqa: E402
 from analysis.case import load_case  # noqa: E402
 from analysis.crater import measure_crater  # noqa: E402
 from analysis.readout import case_frame_at_time  # noqa: E402
@@ -112,12 +113,16 @@ def main(argv: list[str] | None = None) -> int:
         first, last, count = lip_extent(result.front.r, height, result.ridge.radius, result.dx)
         measured.append((folder, case, result, height, first, last, count))
 
-    print("| case | dx (mm) | t (us) | hole (mm) | ridge radius (mm) | ridge height (mm) | lip: rings > 0.1 dx above the surface |")
-    print("|---|---|---|---|---|---|---|")
+    ridge_title = answer("crater_diameter_mm").title("column")
+    surface_title = answer("crater_surface_diameter_mm").title("column")
+    print(f"| case | dx (mm) | t (us) | hole (mm) | {ridge_title} | {surface_title} | "
+          "ridge radius (mm) | ridge height (mm) | lip: rings > 0.1 dx above the surface |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for folder, case, result, height, first, last, count in measured:
         lip = f"{count}, r {first * 1e3:.3g}-{last * 1e3:.3g} mm" if count else "none"
         print(f"| {folder.name} | {result.dx * 1e3:.4g} | {case.frame.time * 1e6:.3g} | "
-              f"{result.hole_diameter * 1e3:.3g} | {result.ridge.radius * 1e3:.3g} | "
+              f"{result.hole_diameter * 1e3:.3g} | {result.diameter * 1e3:.3g} | "
+              f"{result.surface_diameter * 1e3:.3g} | {result.ridge.radius * 1e3:.3g} | "
               f"{result.ridge_height * 1e3:.3g} | {lip} |")
     print()
     print("| case | " + " | ".join(f"{e * 1e3:.3g}" for e in edges[:-1]) + " |")

@@ -7,7 +7,8 @@ their ejecta class or damage, with the hole and the ejecta masses at each time.
 
 For each case folder (an axisymmetric run of examples/impact/in.impact) and each time (us; the
 frame nearest it, within 2 %, as `python3 -m analysis ... --at`), prints a Markdown row of the
-hole diameter (analysis.crater), the front, rear and lodged masses (analysis.ejecta), and how
+crater's ridge-to-ridge and surface-level diameters and the hole diameter (analysis.crater), the
+front, rear and lodged masses (analysis.ejecta), and how
 many particles of each class lie in the window; with --png, draws the window's particles (r and
 z in mm, z from the original front surface), one row per time and one column per case, coloured
 by the class of compute sph/ejecta (0 target body, 1 front ejecta, 2 rear ejecta, 3 lodged
@@ -31,7 +32,10 @@ from analysis.ejecta import ejecta_masses  # noqa: E402
 from analysis.readout import case_frame_at_time  # noqa: E402
 
 CLASSES = (0, 1, 2, 3)
-MASSES_AND_HOLE = ("hole_diameter_mm", "front_ejecta_mass_mg", "rear_ejecta_mass_mg", "lodged_mass_mg")
+# the answers of each time's row: the crater (ridge to ridge and at the original surface), the
+# hole, the ejecta and lodged masses
+ANSWER_COLUMNS = ("crater_diameter_mm", "crater_surface_diameter_mm", "hole_diameter_mm",
+                  "front_ejecta_mass_mg", "rear_ejecta_mass_mg", "lodged_mass_mg")
 
 
 def window_mask(r: np.ndarray, z: np.ndarray, window: tuple[float, float, float, float]) -> np.ndarray:
@@ -63,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"rz_sections: {err}", file=sys.stderr)
         return 2
 
-    columns = [answer(key).title("column") for key in MASSES_AND_HOLE]
+    columns = [answer(key).title("column") for key in ANSWER_COLUMNS]
     print("| case | t (us) | " + " | ".join(columns)
           + " | in the window: body / front / rear / lodged particles |")
     print("|---|---|" + "---|" * (len(columns) + 1))
@@ -79,16 +83,14 @@ def main(argv: list[str] | None = None) -> int:
             if not case.axisymmetric:
                 print(f"rz_sections: {folder} is not an axisymmetric run", file=sys.stderr)
                 return 2
-            crater = measure_crater(case)
-            masses = ejecta_masses(case).summary()
+            values = {**measure_crater(case).summary(), **ejecta_masses(case).summary()}
             r = np.hypot(case.frame["x"] - case.geometry.axis[0], case.frame["y"] - case.geometry.axis[1]) * 1e3
             z = (case.frame["z"] - case.geometry.z_front) * 1e3
             inside = window_mask(r, z, window)
             classes = case.classes
             counts = " / ".join(str(int((inside & (classes == k)).sum())) for k in CLASSES)
-            print(f"| {folder.name} | {case.frame.time * 1e6:.3g} | {crater.hole_diameter * 1e3:.3g} | "
-                  f"{masses['front_ejecta_mass_mg']:.3g} | {masses['rear_ejecta_mass_mg']:.3g} | "
-                  f"{masses['lodged_mass_mg']:.3g} | {counts} |")
+            cells = " | ".join(answer(key).format(values.get(key)) for key in ANSWER_COLUMNS)
+            print(f"| {folder.name} | {case.frame.time * 1e6:.3g} | {cells} | {counts} |")
             if args.colour == "damage":
                 if case.damage is None:
                     print(f"rz_sections: {folder}: no damage column in the dump", file=sys.stderr)

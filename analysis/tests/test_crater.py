@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from analysis.case import load_case
-from analysis.crater import Profile, find_ridge, measure_crater, plot_crater, second_ridge
+from analysis.crater import (Profile, Ridge, find_ridge, measure_crater, plot_crater, second_ridge,
+                             surface_crossing)
 from synth_dumps import (DX, RHO, crater_plate, first_frame, join, lattice_plate, particles, rim_layers,
                          write_dump)
 
@@ -43,7 +44,7 @@ def test_oblique_impact_gives_the_crater_axes_not_a_diameter(tmp_path):
     case = _case(tmp_path, crater_plate(1.27e-3))
     case.record = {"case": {"angle_deg": 30.0}, "physics": {}}
     result = measure_crater(case)
-    assert result.found and math.isnan(result.diameter)
+    assert result.found and math.isnan(result.diameter) and math.isnan(result.surface_diameter)
     assert abs(result.diameter_x - 2.54e-3) <= DX and abs(result.diameter_y - 2.54e-3) <= DX
     assert any("oblique impact (angle 30 degrees): no crater_diameter_mm" in w
                for w in case.warnings)
@@ -129,6 +130,32 @@ def test_find_ridge_rules():
     z = np.array([np.nan, np.nan, -2, 0, 3, 3, 0, 0])
     ridge = find_ridge(Profile(r, z, np.ones(8)), 1.0)
     assert ridge.radius == pytest.approx(4.5) and ridge.bottom == -np.inf
+
+
+def test_surface_crossing_rules():
+    w = 1.0
+    r = np.arange(8) * w
+    front = 0.0
+    # the wall rises through the surface between rings 2 (-1) and 3 (+3): a quarter of the way
+    z = np.array([-5, -4, -1, 3, 4, 1, 0, 0], float)
+    ridge = find_ridge(Profile(r, z, np.ones(8)), 1.0)
+    assert surface_crossing(Profile(r, z, np.ones(8)), ridge, front) == pytest.approx(2.25)
+    # a ring exactly at the surface is the crossing
+    z = np.array([-5, -4, -2, 0, 4, 1, 0, 0], float)
+    ridge = find_ridge(Profile(r, z, np.ones(8)), 1.0)
+    assert surface_crossing(Profile(r, z, np.ones(8)), ridge, front) == pytest.approx(3.0)
+    # a hole (rings 0-2 empty) with a wall already above the surface at ring 3: the ring's inner
+    # edge, r_3 - w/2
+    z = np.array([np.nan, np.nan, np.nan, 1, 4, 1, 0, 0])
+    ridge = find_ridge(Profile(r, z, np.ones(8)), 1.0)
+    assert surface_crossing(Profile(r, z, np.ones(8)), ridge, front) == pytest.approx(2.5)
+    # the rim stays below the original surface (a dished plate): no crossing up to the ridge,
+    # although the far plate (ring 7) is at it
+    z = np.array([-5, -4, -2, -0.5, -0.2, -0.4, -0.3, 0], float)
+    profile = Profile(r, z, np.ones(8))
+    ridge = Ridge(True, 4.0, -0.2, 0.0, -5.0)
+    assert math.isnan(surface_crossing(profile, ridge, front))
+    assert math.isnan(surface_crossing(profile, Ridge(False), front))
 
 
 def test_a_second_ridge_inside_the_lip_is_flagged_with_its_diameter(tmp_path):

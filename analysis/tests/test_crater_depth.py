@@ -48,6 +48,19 @@ def test_front_crater_depth_of_a_spherical_cap(tmp_path, depth):
     assert summary["crater_depth_status"] == "measured"
 
 
+@pytest.mark.parametrize("radius", [0.83e-3, 1.0e-3, 1.17e-3])
+def test_surface_level_diameter_of_a_spherical_cap(tmp_path, radius):
+    """The cap's radius at the original front surface is known by construction; no lip rises
+    above the plate, so the ridge is the flat plate around it and says nothing of the crater."""
+    case = _case(tmp_path, spherical_cap_plate(0.6e-3, radius), layers=20)
+    result = measure_crater(case)
+    # the lattice resolves the edge to within 0.75 of a spacing in radius
+    assert abs(result.surface_diameter - 2 * radius) <= 1.5 * DX
+    assert result.summary()["crater_surface_diameter_mm"] == pytest.approx(
+        result.surface_diameter * 1e3)
+    assert result.diameter > 2 * radius + 10 * DX
+
+
 def test_front_crater_depth_ignores_debris_residue_and_stray_particles(tmp_path):
     depth = 0.8e-3
     cap = spherical_cap_plate(depth, 1.0e-3)

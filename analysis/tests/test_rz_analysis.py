@@ -157,6 +157,11 @@ def test_rz_crater_diameter_depth_and_floor(tmp_path):
     # a ridge between two columns: within one spacing
     between = measure_crater(load_case(bowl_case(tmp_path / "c", 12.0 * DX)))
     assert abs(between.diameter - 24.0 * DX) <= DX
+    # at the original surface: the bowl leaves the column r = 7.5 dx at -2 dx (its z_f layer is
+    # removed) and the column at 8.5 dx carries the rim's first layer (0); z_f = -dx lies halfway,
+    # r_s = 8 dx, the bowl's radius R_b at z_f
+    assert crater.surface_diameter == pytest.approx(16 * DX)
+    assert crater.summary()["crater_surface_diameter_mm"] == pytest.approx(16 * DX * 1e3)
 
 
 def test_rz_hole(tmp_path):
@@ -165,6 +170,7 @@ def test_rz_hole(tmp_path):
     crater = measure_crater(load_case(bowl_case(tmp_path / "h", 10.5 * DX, hole_columns=4)))
     assert crater.perforated and crater.hole_diameter == pytest.approx(8 * DX)
     assert crater.depth_status == "perforated"
+    assert crater.surface_diameter == pytest.approx(16 * DX)
 
 
 # ----------------------------------------------------------------------------- refused answers
