@@ -347,12 +347,25 @@ def diameter_rows(cases: list[Case]) -> list[dict]:
             verdict = AGREES if lo <= d <= hi else BEYOND
         depth = c.get("crater_depth_mm") if c.get("crater_depth_status") in (None, "measured") \
             else None
+        # the surface-level diameter against depth/diameter 0.5-0.6 directly, without the lip
+        # factor from memory (answers analysed before it have no crater_surface_diameter_mm)
+        s_lo, s_hi = crater_shape.surface_diameter_range_mm(p_inf)
+        ds = c.get("crater_surface_diameter_mm")
+        if ds is None:
+            s_verdict = NOT_CHECKED
+        elif not semi_infinite:
+            s_verdict = ("inside" if s_lo <= ds <= s_hi else "outside") + " (thin plate, no verdict)"
+        else:
+            s_verdict = AGREES if s_lo <= ds <= s_hi else BEYOND
         rows.append({"case": c.name, "V (km/s)": c.speed, "t (mm)": c.thickness,
                      "D ridge (mm)": d, "estimate (mm)": f"{lo:.2f}-{hi:.2f}",
                      "D / mid-band": d / (0.5 * (lo + hi)) if d is not None else None,
                      "t/P_inf": c.thickness / p_inf,
                      "depth/D": depth / d if depth is not None and d else None,
-                     "verdict": verdict})
+                     "verdict": verdict,
+                     "D surface (mm)": ds, "surface estimate (mm)": f"{s_lo:.2f}-{s_hi:.2f}",
+                     "depth/D surface": depth / ds if depth is not None and ds else None,
+                     "surface verdict": s_verdict})
     return rows
 
 
@@ -641,14 +654,23 @@ def plot_crater_diameter(cases: list[Case], path: Path) -> Path:
     band = np.array([crater_shape.ridge_diameter_range_mm(p) for p in ballistic.crater_depth_mm(v)])
     ax.fill_between(v, band[:, 0], band[:, 1], color="C0", alpha=0.2,
                     label="ridge estimate (1.1-1.3) P_inf / (0.5-0.6)")
+    surface = np.array([crater_shape.surface_diameter_range_mm(p)
+                        for p in ballistic.crater_depth_mm(v)])
+    ax.fill_between(v, surface[:, 0], surface[:, 1], color="C7", alpha=0.25,
+                    label="surface-level estimate P_inf / (0.5-0.6)")
     for k, t in enumerate(sorted({c.thickness for c in cases})):
         pts = [(c.speed, c.get("crater_diameter_mm")) for c in cases
                if c.thickness == t and c.get("crater_diameter_mm") is not None]
         if pts:
             ax.plot(*zip(*sorted(pts)), "o-", color=f"C{k + 1}", label=f"ours, t = {t:g} mm")
+        pts = [(c.speed, c.get("crater_surface_diameter_mm")) for c in cases
+               if c.thickness == t and c.get("crater_surface_diameter_mm") is not None]
+        if pts:
+            ax.plot(*zip(*sorted(pts)), "s--", mfc="none", color=f"C{k + 1}",
+                    label=f"ours at the surface, t = {t:g} mm")
     return _finish(figure, ax, path, "impact speed V (km/s)",
-                   "front crater diameter, ridge to ridge (mm)",
-                   "Crater diameter against the ridge estimate", fontsize=8)
+                   "front crater diameter (mm)",
+                   "Crater diameter: ridge to ridge (filled), at the surface (open)", fontsize=8)
 
 
 def plot_hole(cases: list[Case], path: Path) -> Path:
@@ -910,7 +932,7 @@ def write_report(matrix_dir: str | Path, out: str | Path | None = None,
     w(_table(d_rows))
     w(f"\n![crater depth]({rel(plots['depth'])})\n")
 
-    w("\n## 3. Crater diameter against the ridge estimate\n")
+    w("\n## 3. Crater diameter against the ridge and surface-level estimates\n")
     w("The study's crater diameter is ridge to ridge. The references give depth/diameter "
       f"{crater_shape.DEPTH_OVER_DIAMETER[0]:g}-{crater_shape.DEPTH_OVER_DIAMETER[1]:g} "
       "(ESA MASTER; LDEF, Love et al. 1995) for the surface-level diameter, and a lip "
@@ -921,7 +943,11 @@ def write_report(matrix_dir: str | Path, out: str | Path | None = None,
       "information only. depth/D (ours, where the depth is usable) is expected at "
       f"{crater_shape.DEPTH_OVER_DIAMETER[0] / crater_shape.LIP_OVER_SURFACE_DIAMETER[1]:.2f}-"
       f"{crater_shape.DEPTH_OVER_DIAMETER[1] / crater_shape.LIP_OVER_SURFACE_DIAMETER[0]:.2f} "
-      "for a ridge diameter.\n")
+      "for a ridge diameter. `D surface` (`crater_surface_diameter_mm`: where the crater's wall "
+      "reaches the original front surface, analysis/crater.py) is compared with the "
+      "surface-level estimate P_inf/0.6 to P_inf/0.5 directly, without the lip factor; "
+      "depth/D surface is expected at "
+      f"{crater_shape.DEPTH_OVER_DIAMETER[0]:g}-{crater_shape.DEPTH_OVER_DIAMETER[1]:g}.\n")
     w(_table(dia_rows))
     w(f"\n![crater diameter]({rel(plots['diameter'])})\n")
 

@@ -187,13 +187,15 @@ def test_spall_plane():
 # --- the report ------------------------------------------------------------------------------
 
 def _answers(name, perforated, hole_mm, rear_mg, depth=None, status=None, scar=1.0, crater=3.0,
-             intact=None):
+             intact=None, surface=None):
     a = {"case": name, "time_us": 4.0, "dx_mm": 0.125, "symmetry": "none",
          "perforated": perforated, "hole_diameter_mm": hole_mm, "rear_ejecta_mass_mg": rear_mg,
          "crater_diameter_mm": crater, "crater_depth_mm": depth, "rear_bulge_height_mm": 0.1,
          "front_wp_largest_scar_mm": scar}
     if status is not None:
         a["crater_depth_status"] = status
+    if surface is not None:
+        a["crater_surface_diameter_mm"] = surface
     if intact is not None:
         a["crater_intact_depth_mm"] = intact
         a["crater_intact_depth_status"] = "measured"
@@ -215,8 +217,8 @@ def test_report_verdicts(tmp_path):
         "v5_t2": _answers("v5_t2", True, 0.5, 2.0, scar=1.0),
         # 4 mm at 1 km/s: depth 0.5 mm measured (P_inf 0.51); at 3 km/s an older answer: no status
         "v1_t4": _answers("v1_t4", False, 0.0, 0.0, depth=0.5, status="measured", crater=1.1,
-                          scar=0.7, intact=0.612),
-        "v3_t4": _answers("v3_t4", False, 0.0, 0.0, depth=3.0, scar=0.9),
+                          scar=0.7, intact=0.612, surface=0.95),
+        "v3_t4": _answers("v3_t4", False, 0.0, 0.0, depth=3.0, scar=0.9, surface=3.0),
         # 4 mm at 10 km/s: not perforated, no rear ejecta (CP: perforation, margin 0.94)
         "v10_t4": _answers("v10_t4", False, 0.0, 0.0, depth=None, status="no_floor", scar=1.4),
     })
@@ -249,6 +251,15 @@ def test_report_verdicts(tmp_path):
     assert "nan" not in text.lower()
     # v5_t2's 0.5 mm hole is below the projectile diameter: outside the physical bound
     assert "hole diameter, v5_t2: bound verdict outside the bound" in beyond
+    # the surface-level diameter against P_inf / (0.5-0.6) of a semi-infinite plate: v1_t4's
+    # 0.95 mm inside 0.51/0.6 .. 0.51/0.5, v3_t4's 3 mm beyond 1.06/0.5; v3_t1 has none
+    section3 = text[text.index("## 3."):text.index("## 4.")]
+    rows3 = {l.split("|")[1].strip(): l for l in section3.splitlines() if l.startswith("| v")}
+    lo, hi = (float(ballistic.crater_depth_mm(1.0)) / r for r in (0.6, 0.5))
+    assert f"| {lo:.2f}-{hi:.2f} | {0.5 / 0.95:.4g} | agrees |" in rows3["v1_t4"]
+    assert "crater diameter, v1_t4: surface verdict" not in beyond
+    assert "crater diameter, v3_t4: surface verdict disagrees beyond the scatter" in beyond
+    assert rows3["v3_t1"].rstrip().endswith("| not checked |")
 
 
 def test_report_keeps_the_hand_written_part(tmp_path):
