@@ -322,6 +322,13 @@ class Case:
         return self.geometry.mass_of(self.frame["type"])
 
     @property
+    def radius(self) -> np.ndarray:
+        """Distance of every particle of the frame from the impact axis (m): in the axisymmetric
+        model its r, in 3D sqrt((x - x_c)^2 + (y - y_c)^2)."""
+        axis = self.geometry.axis
+        return np.hypot(self.frame["x"] - axis[0], self.frame["y"] - axis[1])
+
+    @property
     def damage(self) -> np.ndarray | None:
         """Damage D of every particle of the frame (fix sph/damage), None when it is not dumped."""
         return None if self.damage_column is None else self.frame[self.damage_column]

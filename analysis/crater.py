@@ -613,7 +613,7 @@ def measure_crater(case: Case, ring_width: float | None = None, sectors: int = 1
     for plus, minus in sections:
         a, b = find_ridge(plus, dx), find_ridge(minus, dx)
         cross.append(a.radius + b.radius if found and a.found and b.found else math.nan)
-    r = np.hypot(x - g.axis[0], y - g.axis[1])
+    r = case.radius[mask]
     body = np.ones(len(r), dtype=bool)
     if math.isfinite(case.impact_speed) and case.impact_speed > 0:
         f = case.frame

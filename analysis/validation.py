@@ -669,7 +669,7 @@ def plot_crater_diameter(cases: list[Case], path: Path) -> Path:
             ax.plot(*zip(*sorted(pts)), "s--", mfc="none", color=f"C{k + 1}",
                     label=f"ours at the surface, t = {t:g} mm")
     return _finish(figure, ax, path, "impact speed V (km/s)",
-                   "front crater diameter (mm)",
+                   "front crater diameter, ridge to ridge and at the surface (mm)",
                    "Crater diameter: ridge to ridge (filled), at the surface (open)", fontsize=8)
 
 

@@ -174,7 +174,7 @@ def draw_sections(folders: list[Path], times: list[float], r_lo: float, r_hi: fl
             case = load_case(folder, index=index)
             result = measure_crater(case)
             plate = case.target_mask("plate")
-            r = np.hypot(case.frame["x"] - case.geometry.axis[0], case.frame["y"] - case.geometry.axis[1])[plate]
+            r = case.radius[plate]
             height = case.frame["z"][plate] - result.z_front
             damage = case.damage
             damage = damage[plate] if damage is not None else None

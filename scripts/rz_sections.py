@@ -84,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"rz_sections: {folder} is not an axisymmetric run", file=sys.stderr)
                 return 2
             values = {**measure_crater(case).summary(), **ejecta_masses(case).summary()}
-            r = np.hypot(case.frame["x"] - case.geometry.axis[0], case.frame["y"] - case.geometry.axis[1]) * 1e3
+            r = case.radius * 1e3
             z = (case.frame["z"] - case.geometry.z_front) * 1e3
             inside = window_mask(r, z, window)
             classes = case.classes
