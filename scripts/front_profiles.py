@@ -8,9 +8,10 @@ For each case folder (a run of examples/impact/in.impact), the frame at --at (de
 is measured as `python3 -m analysis crater` measures it (analysis.crater.measure_crater: the
 front profile z_top(r) of the plate body, the ridge, the hole) and printed as
   - a Markdown table of the lip: spacing, hole diameter, the crater's ridge-to-ridge and
-    surface-level diameters, the ridge's radius and height above the original front surface, and the lip's extent: the rings around the ridge, contiguous with it,
-    whose top is more than a tenth of a spacing above the original surface (the far plate moves
-    by elastic waves and its deflection, which are not the lip);
+    surface-level diameters, the ridge's radius and height above the original front surface,
+    and the lip's extent: the rings around the ridge, contiguous with it, whose top is more than
+    a tenth of a spacing above the original surface (the far plate moves by elastic waves and
+    its deflection, which are not the lip);
   - the profiles on a common radial grid (--bins lo:hi:step in mm; the highest ring top in each
     bin, in um above the original surface), so that spacings can be set side by side;
 and, with --png, drawn over each other.
