@@ -416,6 +416,11 @@ def _ridge_radius(profile: Profile, z: np.ndarray, k: int, end: int) -> float:
     return radius
 
 
+def _ring_at(profile: Profile, radius: float) -> int:
+    """Index of the profile's ring nearest to a radius (a ridge's or its bottom's)."""
+    return int(np.argmin(np.abs(profile.r - radius)))
+
+
 def surface_crossing(profile: Profile, ridge: Ridge, z_front: float) -> float:
     """r_s: the radius where the profile first reaches z_front going out from the crater bottom,
     up to the ridge ring (module docstring, "Surface-level diameter"); NaN when it does not."""
@@ -423,8 +428,7 @@ def surface_crossing(profile: Profile, ridge: Ridge, z_front: float) -> float:
         return math.nan
     z, r = profile.z, profile.r
     width = float(r[1] - r[0])
-    bottom = int(np.argmin(np.abs(r - ridge.bottom_radius)))
-    top = int(np.argmin(np.abs(r - ridge.radius)))
+    bottom, top = _ring_at(profile, ridge.bottom_radius), _ring_at(profile, ridge.radius)
     for k in range(bottom + 1, top + 1):
         if not (np.isfinite(z[k]) and z[k] >= z_front):
             continue
@@ -442,7 +446,7 @@ def second_ridge(profile: Profile, ridge: Ridge, z_front: float, dx: float) -> R
     if not ridge.found:
         return Ridge(False)
     z = np.where(np.isnan(profile.z), -np.inf, profile.z)
-    kb = int(np.argmin(np.abs(profile.r - ridge.bottom_radius)))
+    kb = _ring_at(profile, ridge.bottom_radius)
     k = int(np.argmax(np.where(np.arange(len(z)) > kb, z, -np.inf)))
     main = range(k, _plateau_end(z, k, dx) + 1)
     best, best_z = -1, -np.inf

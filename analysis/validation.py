@@ -332,6 +332,16 @@ def depth_rows(cases: list[Case], thickest: float | None = None) -> list[dict]:
     return rows
 
 
+def _band_verdict(value: float | None, lo: float, hi: float, semi_infinite: bool) -> str:
+    """A crater diameter against its semi-infinite estimate [lo, hi]: not checked without a
+    value; on a thin plate the estimate is information only (inside / outside, no verdict)."""
+    if value is None:
+        return NOT_CHECKED
+    if not semi_infinite:
+        return ("inside" if lo <= value <= hi else "outside") + " (thin plate, no verdict)"
+    return AGREES if lo <= value <= hi else BEYOND
+
+
 def diameter_rows(cases: list[Case]) -> list[dict]:
     rows = []
     for c in cases:
@@ -339,24 +349,14 @@ def diameter_rows(cases: list[Case]) -> list[dict]:
         lo, hi = crater_shape.ridge_diameter_range_mm(p_inf)
         d = c.get("crater_diameter_mm")
         semi_infinite = c.thickness >= 3.0 * p_inf
-        if d is None:
-            verdict = NOT_CHECKED
-        elif not semi_infinite:      # a thin plate: the semi-infinite estimate is information only
-            verdict = ("inside" if lo <= d <= hi else "outside") + " (thin plate, no verdict)"
-        else:
-            verdict = AGREES if lo <= d <= hi else BEYOND
+        verdict = _band_verdict(d, lo, hi, semi_infinite)
         depth = c.get("crater_depth_mm") if c.get("crater_depth_status") in (None, "measured") \
             else None
         # the surface-level diameter against depth/diameter 0.5-0.6 directly, without the lip
         # factor from memory (answers analysed before it have no crater_surface_diameter_mm)
         s_lo, s_hi = crater_shape.surface_diameter_range_mm(p_inf)
         ds = c.get("crater_surface_diameter_mm")
-        if ds is None:
-            s_verdict = NOT_CHECKED
-        elif not semi_infinite:
-            s_verdict = ("inside" if s_lo <= ds <= s_hi else "outside") + " (thin plate, no verdict)"
-        else:
-            s_verdict = AGREES if s_lo <= ds <= s_hi else BEYOND
+        s_verdict = _band_verdict(ds, s_lo, s_hi, semi_infinite)
         rows.append({"case": c.name, "V (km/s)": c.speed, "t (mm)": c.thickness,
                      "D ridge (mm)": d, "estimate (mm)": f"{lo:.2f}-{hi:.2f}",
                      "D / mid-band": d / (0.5 * (lo + hi)) if d is not None else None,
