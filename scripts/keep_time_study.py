@@ -3,8 +3,9 @@
 
     /usr/bin/python3 scripts/keep_time_study.py <matrix folder> <kept folder> [--times 4,6,9,...]
     /usr/bin/python3 scripts/keep_time_study.py runs/paper_axisymmetric doc/data/rz20
+    /usr/bin/python3 scripts/keep_time_study.py runs/paper_axisymmetric doc/data/rz20 --cases v5_t4,v10_t2
 
-For every finished case folder v*_t* of the matrix folder (an impact.done, and the runner's last
+For every finished case folder v*_t* of the matrix folder (or only those named by --cases) (an impact.done, and the runner's last
 read-out converged or at --cap: a case still being extended is left alone), writes
 <kept folder>/<case>/t<T>us.json (`python3 -m analysis all <case> --at T --json --no-plot`) for
 each time T the case reached (default: the read-out rule's steps 4, 6, 9, 13.5, 20.25, 30 us and
@@ -56,9 +57,19 @@ def main() -> None:
                         help="read-out times, us (those the case reached, and its last)")
     parser.add_argument("--cap", type=float, default=30.0,
                         help="the runner's --cap, us: a case that reached it is finished")
+    parser.add_argument("--cases", default="",
+                        help="comma-separated case folder names to keep (default: every case)")
     args = parser.parse_args()
     times = [float(t) for t in args.times.split(",")]
-    for case in sorted(p for p in args.matrix.glob("v*_t*") if (p / "impact.done").is_file()):
+    cases = sorted(p for p in args.matrix.glob("v*_t*") if (p / "impact.done").is_file())
+    if args.cases:
+        wanted = [name.strip() for name in args.cases.split(",") if name.strip()]
+        missing = sorted(set(wanted) - {case.name for case in cases})
+        if missing:
+            parser.error(f"--cases: no finished case {', '.join(missing)} in {args.matrix} "
+                         f"(expected folder names such as v5_t4_dx0.025 with an impact.done)")
+        cases = [case for case in cases if case.name in wanted]
+    for case in cases:
         if not finished(case, args.cap):
             print(f"{case.name}: not finished, skipped", file=sys.stderr)
             continue
