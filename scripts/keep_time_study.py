@@ -5,8 +5,9 @@
     /usr/bin/python3 scripts/keep_time_study.py runs/paper_axisymmetric doc/data/rz20
     /usr/bin/python3 scripts/keep_time_study.py runs/paper_axisymmetric doc/data/rz20 --cases v5_t4,v10_t2
 
-For every finished case folder v*_t* of the matrix folder (or only those named by --cases) (an impact.done, and the runner's last
-read-out converged or at --cap: a case still being extended is left alone), writes
+For every finished case folder v*_t* of the matrix folder, or only those that --cases names (an
+impact.done, and the runner's last read-out converged or at --cap: a case still being extended is
+left alone), writes
 <kept folder>/<case>/t<T>us.json (`python3 -m analysis all <case> --at T --json --no-plot`) for
 each time T the case reached (default: the read-out rule's steps 4, 6, 9, 13.5, 20.25, 30 us and
 the case's last time), and readout.json (`python3 -m analysis readout <case> --json`), the layout
