@@ -11,8 +11,9 @@ started. Printed as a Markdown table, one row per atom type and bin of the start
 the impact axis (--bins, mm; the last bin open to the plate's edge): the class's mass there (mg),
 its particle count, the range of starting depths below the front layer's particle centres (the
 case's z_front, mm; negative: above them, the projectile) and its median speed in the last frame
-(km/s). In the axisymmetric
-model every particle is a ring and the masses are the rings' own.
+(km/s). Masses are the full body's, as the answers give them (load_case mirrors a half or
+quarter model); in the axisymmetric model every particle is a ring and the masses are the
+rings' own.
 """
 from __future__ import annotations
 
