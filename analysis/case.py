@@ -57,7 +57,7 @@ from analysis.record import DENSITY_KEYS, RECORD, RecordError, read_record, reco
 from analysis.table import NotMeasured
 
 FRAME_COLUMNS = ["id", "type", "x", "y", "z", "vx", "vy", "vz"]
-FIRST_COLUMNS = ["type", "x", "y", "z", "vz"]
+FIRST_COLUMNS = ["id", "type", "x", "y", "z", "vz"]
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 
 
@@ -191,10 +191,12 @@ def axisymmetric_frame(frame: DumpFrame) -> DumpFrame:
 
 
 def mirror_frame(frame: DumpFrame, planes: list[tuple[int, float]], linking_length: float | None,
-                 fragment_column: str | None = None) -> DumpFrame:
+                 fragment_column: str | None = None, id_offset: int = 0) -> DumpFrame:
     """The full model of a half or quarter model: the particles and their images in the planes
     (and in both planes). Positions x_a -> 2c - x_a and velocities v_a -> -v_a along each plane's
-    normal; atom IDs made unique; a fragment within half the linking length of a plane (linked to
+    normal; atom IDs made unique, an image's ID offset by a multiple of the larger of id_offset
+    and the frame's largest ID + 1 (give two frames of one run the first frame's, so that an atom's
+    images keep their IDs when atoms were lost in between); a fragment within half the linking length of a plane (linked to
     its own image, as compute sph/ejecta decides) keeps its fragment ID in its image in that
     plane, the other images are fragments of their own (IDs offset)."""
     if not planes:
@@ -203,7 +205,7 @@ def mirror_frame(frame: DumpFrame, planes: list[tuple[int, float]], linking_leng
     data = frame.data
     big = 0
     if "id" in data:
-        big = int(np.max(data["id"])) + 1 if n else 1
+        big = max(id_offset, int(np.max(data["id"])) + 1 if n else 1)
     fbig = int(np.max(np.abs(data[fragment_column]))) + 1 if fragment_column and n else 1
     touched = {}
     if fragment_column and linking_length:
@@ -512,8 +514,11 @@ def load_case(path: str | Path | None = None, *, dump: str | Path | None = None,
             sources["time"] = f"log ({info.path.name}: thermo row at step {frame.timestep})"
     if info and info.planes and not rz:
         # a half or quarter model: analyse the full model (the particles and their images)
-        frame = mirror_frame(frame, info.planes, info.linking_length, fragment_column)
-        first = mirror_frame(first, info.planes, info.linking_length)
+        # the first frame's ID offset for both, so that an atom's images have the same IDs in
+        # both frames however many atoms were lost in between
+        id_offset = int(np.max(first["id"])) + 1 if first.natoms and "id" in first else 0
+        frame = mirror_frame(frame, info.planes, info.linking_length, fragment_column, id_offset)
+        first = mirror_frame(first, info.planes, info.linking_length, id_offset=id_offset)
         sources["symmetry"] = (f"log ({info.path.name}: compute sph/ejecta symmetry "
                                f"{info.symmetry}), particles mirrored")
     ftype = first["type"].astype(int)

@@ -143,3 +143,22 @@ def test_quarter_case_gives_the_full_cases_answers(tmp_path):
     assert a["front_fragments"] == 1 and a["rear_fragments"] == 2 + 4
     # the log's full-model equivalents agree with the mirrored dump
     assert max(abs(r.relative) for r in cross_check(part, ejecta_masses(part))) < 1e-12
+
+
+def test_images_keep_their_ids_when_atoms_were_lost():
+    """Two frames of one run mirrored with the first frame's ID offset: an atom's images have
+    the same IDs in both, although the atom of the largest ID was lost in between."""
+    from analysis.dumpio import DumpFrame
+    def frame(ids):
+        x = np.asarray(ids, float) * DX
+        data = {"id": np.asarray(ids, float), "x": x, "y": x, "z": np.zeros(len(ids))}
+        return DumpFrame(STEP, 1e-6, np.zeros((3, 2)), list(data), data)
+    planes = [(0, 0.0), (1, 0.0)]
+    first, later = frame([1, 2, 3, 4]), frame([1, 2, 3])       # atom 4 lost
+    offset = int(first["id"].max()) + 1
+    full_first = mirror_frame(first, planes, None, id_offset=offset)
+    full_later = mirror_frame(later, planes, None, id_offset=offset)
+    for image in range(4):
+        assert full_later["id"][image * 3 + 1] == full_first["id"][image * 4 + 1]   # atom 2
+        assert full_later["x"][image * 3 + 1] == full_first["x"][image * 4 + 1]
+    assert len(np.unique(full_later["id"])) == full_later.natoms
