@@ -75,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="edges of the starting-radius bins, mm, ascending")
     args = parser.parse_args(argv)
     edges = [float(e) for e in args.bins.split(",")]
-    if len(edges) < 1 or any(b <= a for a, b in zip(edges, edges[1:])) or edges[0] < 0:
+    if any(b <= a for a, b in zip(edges, edges[1:])) or edges[0] < 0:
         parser.error(f"--bins {args.bins}: expected ascending distances from the axis in mm, "
                      f"from 0 or more, such as 0,0.5,1,2")
     rows = origin_rows(args.case, args.cls, edges)
