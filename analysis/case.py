@@ -196,9 +196,9 @@ def mirror_frame(frame: DumpFrame, planes: list[tuple[int, float]], linking_leng
     (and in both planes). Positions x_a -> 2c - x_a and velocities v_a -> -v_a along each plane's
     normal; atom IDs made unique, an image's ID offset by a multiple of the larger of id_offset
     and the frame's largest ID + 1 (give two frames of one run the first frame's, so that an atom's
-    images keep their IDs when atoms were lost in between); a fragment within half the linking length of a plane (linked to
-    its own image, as compute sph/ejecta decides) keeps its fragment ID in its image in that
-    plane, the other images are fragments of their own (IDs offset)."""
+    images keep their IDs when atoms were lost in between); a fragment within half the linking
+    length of a plane (linked to its own image, as compute sph/ejecta decides) keeps its fragment
+    ID in its image in that plane, the other images are fragments of their own (IDs offset)."""
     if not planes:
         return frame
     n = frame.natoms
